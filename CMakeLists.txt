@@ -133,6 +133,9 @@ endif()
 # ---- 3. the same sources as a LAMMPS plugin ----------------------------------
 file(GLOB WOODBEAM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/WOODBEAM/*.cpp)
 add_library(woodbeamplugin MODULE plugin/woodbeamplugin.cpp ${WOODBEAM_SOURCES})
+# the SIMD beam loop vectorises only without errno semantics (see beam_batch.cpp)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/WOODBEAM/beam_batch.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fopenmp-simd>")
 target_include_directories(woodbeamplugin PRIVATE ${LMP_ROOT}/src ${CMAKE_SOURCE_DIR}/src/WOODBEAM)
 target_link_libraries(woodbeamplugin PRIVATE MPI::MPI_CXX)
 set_target_properties(woodbeamplugin PROPERTIES PREFIX "" SUFFIX ".so")

@@ -14,9 +14,18 @@ done
 for e in "$SRC"/src/*; do ln -sfn "$e" "$OVL/src/$(basename "$e")"; done
 ln -sfn "$WB" "$OVL/src/WOODBEAM"
 # cmake/ is copied (small) so that its CMakeLists.txt can list the package
-if [ ! -f "$OVL/cmake/.woodbeam-stamp" ] || [ "$SRC/cmake/CMakeLists.txt" -nt "$OVL/cmake/.woodbeam-stamp" ]; then
+# (the stamp holds the overlay version: bump it when the additions below change)
+OVERLAY_VERSION=2
+if [ "$(cat "$OVL/cmake/.woodbeam-stamp" 2>/dev/null)" != "$OVERLAY_VERSION" ] || [ "$SRC/cmake/CMakeLists.txt" -nt "$OVL/cmake/.woodbeam-stamp" ]; then
   rm -rf "$OVL/cmake.tmp"; cp -r "$SRC/cmake" "$OVL/cmake.tmp"
   sed -i 's/^  BPM$/  BPM\n  WOODBEAM/' "$OVL/cmake.tmp/CMakeLists.txt"
   grep -q '^  WOODBEAM$' "$OVL/cmake.tmp/CMakeLists.txt" || die "could not add WOODBEAM to STANDARD_PACKAGES in $SRC/cmake/CMakeLists.txt (unexpected LAMMPS version?)"
-  rm -rf "$OVL/cmake"; mv "$OVL/cmake.tmp" "$OVL/cmake"; touch "$OVL/cmake/.woodbeam-stamp"
+  # the beam loop (src/WOODBEAM/beam_batch.cpp) vectorises only without errno semantics
+  cat >> "$OVL/cmake.tmp/CMakeLists.txt" <<'CMAKE'
+
+# WOODBEAM (added by make_overlay.sh): the SIMD beam loop needs sqrt without errno
+set_source_files_properties(${LAMMPS_SOURCE_DIR}/WOODBEAM/beam_batch.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fopenmp-simd>")
+CMAKE
+  rm -rf "$OVL/cmake"; mv "$OVL/cmake.tmp" "$OVL/cmake"; echo "$OVERLAY_VERSION" > "$OVL/cmake/.woodbeam-stamp"
 fi

@@ -5,11 +5,16 @@ file(GLOB _cpp_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/test_*.cp
 if(_cpp_tests AND NOT GTest_FOUND)
   message(FATAL_ERROR "WOODBEAM: GoogleTest not found: apt-get install libgtest-dev")
 endif()
+# the LAMMPS-free mechanics sources (the SIMD beam loop), with the flags the package uses
+add_library(woodbeam_mech STATIC ${CMAKE_SOURCE_DIR}/src/WOODBEAM/beam_batch.cpp)
+target_include_directories(woodbeam_mech PUBLIC ${CMAKE_SOURCE_DIR}/src/WOODBEAM)
+target_compile_options(woodbeam_mech PRIVATE
+  $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno -fopenmp-simd>)
 foreach(_src ${_cpp_tests})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
   target_include_directories(${_name} PRIVATE ${CMAKE_SOURCE_DIR}/src/WOODBEAM)
-  target_link_libraries(${_name} PRIVATE GTest::gtest GTest::gtest_main)
+  target_link_libraries(${_name} PRIVATE woodbeam_mech GTest::gtest GTest::gtest_main)
   add_test(NAME cpp.${_name} COMMAND ${_name})
 endforeach()
 

@@ -102,21 +102,24 @@ inline void quat_to_cs(const double *q, double &c, double &s)
   if (n != 1.0) { c /= n; s /= n; }
 }
 
+// Odd series of atan: 2 atan(t) for |t| < 0.1 (|phi| < 0.199 rad), to t^15, exact to
+// round-off (truncation < 1e-17 relative), in Estrin form for a short dependency chain.
+inline double two_atan_series(double t)
+{
+  const double x = t * t, x2 = x * x, x4 = x2 * x2;
+  const double p01 = 1.0 - x / 3.0, p23 = 1.0 / 5.0 - x / 7.0;
+  const double p45 = 1.0 / 9.0 - x / 11.0, p67 = 1.0 / 13.0 - x / 15.0;
+  return 2.0 * t * ((p01 + x2 * p23) + x4 * (p45 + x2 * p67));
+}
+
 // Angle of the unit complex number c + i s. Intact beams have small end
-// rotations: there phi = 2 atan(t), t = tan(phi/2) = s / (1 + c), and for
-// |t| < 0.1 (|phi| < 0.199 rad) the odd series of atan to t^15 is exact to
-// round-off (truncation < 1e-17 relative), evaluated in Estrin form for a short
-// dependency chain: ~4x cheaper than atan2 (unit test: equal to atan2 to 4e-16).
+// rotations: there phi = 2 atan(t), t = tan(phi/2) = s / (1 + c), by the series
+// above: ~4x cheaper than atan2 (unit test: equal to atan2 to 4e-16).
 inline double small_angle(double c, double s)
 {
   if (c > 0.0) {
     const double t = s / (1.0 + c);
-    if (std::fabs(t) < 0.1) {
-      const double x = t * t, x2 = x * x, x4 = x2 * x2;
-      const double p01 = 1.0 - x / 3.0, p23 = 1.0 / 5.0 - x / 7.0;
-      const double p45 = 1.0 / 9.0 - x / 11.0, p67 = 1.0 / 13.0 - x / 15.0;
-      return 2.0 * t * ((p01 + x2 * p23) + x4 * (p45 + x2 * p67));
-    }
+    if (std::fabs(t) < 0.1) return two_atan_series(t);
   }
   return std::atan2(s, c);
 }

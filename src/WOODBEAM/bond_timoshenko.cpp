@@ -26,7 +26,8 @@ static const char *const HISTORY_ID = "WOODBEAM_TIMOSHENKO_HISTORY";
 
 BondTimoshenko::BondTimoshenko(LAMMPS *_lmp) :
     Bond(_lmp), E(nullptr), G(nullptr), w(nullptr), depth(nullptr),
-    fix_bond_history(nullptr), id_fix_history(nullptr), id_fix_dummy(nullptr), r0_max(0.0)
+    fix_bond_history(nullptr), id_fix_history(nullptr), id_fix_dummy(nullptr), r0_max(0.0),
+    batch_stamp(-1)
 {
   partial_flag = 1;    // broken beams (type <= 0) are left out of the bond list
   writedata = 1;
@@ -149,6 +150,7 @@ void BondTimoshenko::init_style()
   if (!fix_bond_history) settings(0, nullptr);
   if (!fix_bond_history) error->all(FLERR, "Bond style timoshenko: the system has no bonds");
   fix_bond_history->setflag = setflag;
+  batch_stamp = -1;    // coefficients may have changed; Neighbor::init() resets ncalls
   section.resize(atom->nbondtypes + 1);
   for (int i = 1; i <= atom->nbondtypes; i++) section[i] = beam_section(E[i], G[i], w[i], depth[i]);
 }
@@ -200,77 +202,134 @@ void BondTimoshenko::compute(int eflag, int vflag)
   if (!fix_bond_history->stored_flag) {
     fix_bond_history->stored_flag = true;
     store_data();
+    batch_stamp = -1;
   }
   ev_init(eflag, vflag);
+  // the batch holds the bondlist in LAMMPS' order (beam n of the batch = bondlist
+  // entry n); it is rebuilt when LAMMPS rebuilds the bondlist (ncalls is reset by
+  // Neighbor::init(), hence also the reset of the stamp in init_style())
+  if (batch_stamp != neighbor->ncalls || batch.size() != neighbor->nbondlist) build_batch();
 
-  double **x = atom->x;
   double **f = atom->f;
   double **torque = atom->torque;
-  double **quat = atom->quat;
-  tagint *tag = atom->tag;
-  int **bondlist = neighbor->bondlist;
-  const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
-  double **bondstore = fix_bond_history->bondstore;
+  const int nb = batch.size();
 
   const BreakCheck chk = check;
+  BeamBatchCheck bc;
+  if (chk.active) {
+    bc.inv_eps = chk.inv_eps;
+    bc.inv_rot = chk.inv_rot;
+    bc.peel = chk.peel;
+    bc.tx = chk.tx;
+    bc.ty = chk.ty;
+  }
   if (chk.active) {
     cand.clear();
     cand_i1.clear();
     cand_state.clear();
   }
-  // node rotations once per atom rather than once per beam end
-  const int nall = nlocal + atom->nghost;
-  node_cs.resize(2 * (size_t) nall);
-  double *cs = node_cs.data();
-  for (int i = 0; i < nall; i++) quat_to_cs(quat[i], cs[2 * i], cs[2 * i + 1]);
+  double **x = atom->x;
+  const double *xf = nb ? x[0] : nullptr, *qf = nb ? atom->quat[0] : nullptr;
+  double *fl = nb ? f[0] : nullptr, *tq = nb ? torque[0] : nullptr;
+  // chunks of CHUNK beams: their loads stay in L1 cache until added to the atoms
+  for (int first = 0; first < nb; first += CHUNK) {
+    const int last = MIN(nb, first + CHUNK), m = last - first;
+    beam_batch_forces(batch, first, last, xf, qf, eflag_either != 0, chk.active ? &bc : nullptr, bout);
+    const int *I = batch.i.data() + first, *J = batch.j.data() + first;
+    const double *fx = bout.fx.data(), *fy = bout.fy.data();
+    const double *ti = bout.ti.data(), *tj = bout.tj.data();
+    if (newton_bond) {
+      for (int n = 0; n < m; n++) {
+        const int i = I[n], j = J[n];
+        fl[3 * i] += fx[n];
+        fl[3 * i + 1] += fy[n];
+        tq[3 * i + 2] += ti[n];
+        fl[3 * j] -= fx[n];
+        fl[3 * j + 1] -= fy[n];
+        tq[3 * j + 2] += tj[n];
+      }
+    } else {
+      for (int n = 0; n < m; n++) {
+        const int i = I[n], j = J[n];
+        if (i < nlocal) {
+          fl[3 * i] += fx[n];
+          fl[3 * i + 1] += fy[n];
+          tq[3 * i + 2] += ti[n];
+        }
+        if (j < nlocal) {
+          fl[3 * j] -= fx[n];
+          fl[3 * j + 1] -= fy[n];
+          tq[3 * j + 2] += tj[n];
+        }
+      }
+    }
+    if (evflag) {
+      const double *e = eflag_either ? bout.energy.data() : nullptr;
+      for (int n = 0; n < m; n++) {
+        const int i = I[n], j = J[n];
+        ev_tally_xyz(i, j, nlocal, newton_bond, e ? e[n] : 0.0, fx[n], fy[n], 0.0,
+                     x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0);
+      }
+    }
+    if (chk.active && !bout.hits.empty()) collect_candidates();
+  }
+}
 
-  for (int n = 0; n < nbondlist; n++) {
+/* ----------------------------------------------------------------------
+   the few beams of the last chunk that reach a criterion, with their full
+   state for fix beam/break
+------------------------------------------------------------------------- */
+
+void BondTimoshenko::collect_candidates()
+{
+  int **bondlist = neighbor->bondlist;
+  double **x = atom->x;
+  double **quat = atom->quat;
+  for (const int n : bout.hits) {
     const int type = bondlist[n][2];
     if (type <= 0) continue;
-    int i1 = bondlist[n][0], i2 = bondlist[n][1];
-    // lower tag first: the history is stored in that order, and both procs of a
-    // beam that straddles a sub-domain border (newton off) do identical arithmetic
-    if (tag[i2] < tag[i1]) std::swap(i1, i2);
+    const int i = batch.i[n], j = batch.j[n];
+    double ci, si, cj, sj;
+    quat_to_cs(quat[i], ci, si);
+    quat_to_cs(quat[j], cj, sj);
+    cand.push_back(n);
+    cand_i1.push_back(i);
+    cand_state.push_back(beam_state(beam_stiffness(section[type], batch.L[n]), reference(n),
+                                    x[j][0] - x[i][0], x[j][1] - x[i][1], ci, si, cj, sj));
+  }
+}
 
+/* ----------------------------------------------------------------------
+   copy the bondlist into the batch: atoms in lower-tag-first order (the history
+   is stored in that order, and both procs of a beam that straddles a sub-domain
+   border with newton_bond off do identical arithmetic), reference geometry and
+   stiffness; turned-off and broken beams get zero stiffness
+------------------------------------------------------------------------- */
+
+void BondTimoshenko::build_batch()
+{
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  double **bondstore = fix_bond_history->bondstore;
+  tagint *tag = atom->tag;
+  batch.clear();
+  for (int n = 0; n < nbondlist; n++) {
+    int i1 = bondlist[n][0], i2 = bondlist[n][1];
+    if (tag[i2] < tag[i1]) std::swap(i1, i2);
+    const int type = bondlist[n][2];
     const double *hist = bondstore[n];
-    if (hist[H_BROKEN] != 0.0) {    // broken before a restart
-      break_bond(n);
+    if (type > 0 && hist[H_BROKEN] != 0.0) break_bond(n);    // broken before a restart
+    if (bondlist[n][2] <= 0) {
+      batch.add(i1, i2, BeamReference{1.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0}, BeamStiffness{0.0, 0.0, 0.0, 0.0});
       continue;
     }
     if (hist[H_L] <= 0.0)
       error->one(FLERR, "Bond style timoshenko: beam {}-{} has no reference state", tag[i1], tag[i2]);
-    const BeamReference ref = reference(n);
-    const BeamStiffness k = beam_stiffness(section[type], ref.L);
-    const double dx = x[i2][0] - x[i1][0];
-    const double dy = x[i2][1] - x[i1][1];
-    const BeamState b =
-        beam_state(k, ref, dx, dy, cs[2 * i1], cs[2 * i1 + 1], cs[2 * i2], cs[2 * i2 + 1]);
-    const BeamForces fb = beam_forces(b);
-
-    if (newton_bond || i1 < nlocal) {
-      f[i1][0] += fb.fix;
-      f[i1][1] += fb.fiy;
-      torque[i1][2] += fb.ti;
-    }
-    if (newton_bond || i2 < nlocal) {
-      f[i2][0] -= fb.fix;
-      f[i2][1] -= fb.fiy;
-      torque[i2][2] += fb.tj;
-    }
-    if (evflag) ev_tally_xyz(i1, i2, nlocal, newton_bond, b.energy, fb.fix, fb.fiy, 0.0, -dx, -dy, 0.0);
-    if (chk.active) {
-      bool hit = rupture_measure_inv(b.strain, b.phi_i, b.phi_j, chk.inv_eps[n], chk.inv_rot[n]) >= 1.0;
-      if (!hit && chk.peel)
-        hit = peel_measure(fb.fix, fb.fiy, b.ex, b.ey, chk.tx, chk.ty) >= chk.peel[n];
-      if (hit) {
-        cand.push_back(n);
-        cand_i1.push_back(i1);
-        cand_state.push_back(b);
-      }
-    }
+    batch.add(i1, i2, reference(n), beam_stiffness(section[type], hist[H_L]));
   }
+  batch_stamp = neighbor->ncalls;
 }
 
 /* ----------------------------------------------------------------------
@@ -284,6 +343,7 @@ void BondTimoshenko::break_bond(int n)
   int **bondlist = neighbor->bondlist;
   const int i1 = bondlist[n][0], i2 = bondlist[n][1];
   bondlist[n][2] = 0;
+  if (n < batch.size()) batch.zero_stiffness(n);
   fix_bond_history->bondstore[n][H_BROKEN] = 1.0;
   const int nlocal = atom->nlocal;
   tagint *tag = atom->tag;
@@ -493,5 +553,7 @@ double BondTimoshenko::memory_usage()
 {
   double bytes = Bond::memory_usage();
   bytes += (double) cand_state.capacity() * sizeof(BeamState) + 2.0 * cand.capacity() * sizeof(int);
+  bytes += (double) batch.i.capacity() * (2 * sizeof(int) + 9 * sizeof(double));
+  bytes += (double) bout.fx.capacity() * 5 * sizeof(double) + bout.energy.capacity() * sizeof(double);
   return bytes;
 }

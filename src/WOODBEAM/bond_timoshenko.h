@@ -13,6 +13,7 @@ BondStyle(timoshenko,BondTimoshenko);
 #ifndef LMP_BOND_TIMOSHENKO_H
 #define LMP_BOND_TIMOSHENKO_H
 
+#include "beam_batch.h"
 #include "beam_break.h"
 #include "beam_timoshenko.h"
 #include "bond.h"
@@ -75,11 +76,16 @@ class BondTimoshenko : public Bond {
   char *id_fix_history, *id_fix_dummy;
   double r0_max;
   std::vector<WoodBeam::BeamSection> section;    // per bond type, set in init_style()
-  std::vector<double> node_cs;                   // exp(i theta) of local+ghost atoms, per step
+  WoodBeam::BeamBatch batch;       // the bondlist as arrays, rebuilt with it (build_batch)
+  WoodBeam::BeamBatchOut bout;     // per-beam loads of the current step
+  bigint batch_stamp;              // neighbor->ncalls of the batch's bondlist
   std::vector<double> gersh_rows;    // omega_max_sq(): 2 row sums per atom (incl. ghosts)
 
   void allocate();
   void store_data();
+  void build_batch();
+  void collect_candidates();
+  static constexpr int CHUNK = 256;    // beams per call of the SIMD loop
   void check_atom_style();
   int find_history(int i, int j, int &m);
 };
