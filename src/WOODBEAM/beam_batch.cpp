@@ -219,7 +219,13 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
   }
   const int mode = (energy ? 1 : 0) | (check ? 2 : 0) | (check && check->peel ? 4 : 0);
   loop_dispatch(p, c, nb, mode);
+  // flags are 0 for almost every beam: a vectorised sum first (a reduction inside the
+  // beam loop keeps GCC from vectorising some of its variants)
   const double *flag = out.flag.data();
+  double any = 0.0;
+#pragma omp simd reduction(+ : any)
+  for (int n = 0; n < nb; n++) any += flag[n];
+  if (any == 0.0) return;
   for (int n = 0; n < nb; n++) {
     if (flag[n] == 0.0) continue;
     double f = flag[n];

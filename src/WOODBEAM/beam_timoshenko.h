@@ -104,11 +104,14 @@ inline void quat_to_cs(const double *q, double &c, double &s)
 
 // Odd series of atan: 2 atan(t) for |t| < 0.1 (|phi| < 0.199 rad), to t^15, exact to
 // round-off (truncation < 1e-17 relative), in Estrin form for a short dependency chain.
+// The coefficients 1/(2k+1) are constants (multiplications: no divisions in the loop).
 inline double two_atan_series(double t)
 {
+  constexpr double c3 = 1.0 / 3.0, c5 = 1.0 / 5.0, c7 = 1.0 / 7.0, c9 = 1.0 / 9.0;
+  constexpr double c11 = 1.0 / 11.0, c13 = 1.0 / 13.0, c15 = 1.0 / 15.0;
   const double x = t * t, x2 = x * x, x4 = x2 * x2;
-  const double p01 = 1.0 - x / 3.0, p23 = 1.0 / 5.0 - x / 7.0;
-  const double p45 = 1.0 / 9.0 - x / 11.0, p67 = 1.0 / 13.0 - x / 15.0;
+  const double p01 = 1.0 - x * c3, p23 = c5 - x * c7;
+  const double p45 = c9 - x * c11, p67 = c13 - x * c15;
   return 2.0 * t * ((p01 + x2 * p23) + x4 * (p45 + x2 * p67));
 }
 
