@@ -115,12 +115,14 @@ def ghost_cut(spec):
 def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.0,
                thermo=1000, dump_every=2000, node_dump=True, beam_dump=True,
                crack_dump=True, pair_zero=False, vel_T=1.0, dt=0.0008,
-               balance=None, processors=None, outdir="out", extra_pre="", extra_run=""):
+               balance=None, processors=None, outdir="out", extra_pre="", extra_run="",
+               dump_buffer_no=True):
     """Full fracture scene on a specimen. Periodic blocks just vibrate from a small
     random velocity (no loading points); notched specimens are pulled through their
     right loading point at 0.2 um/us (left one held). dump_every=0 switches off all
     dumps; node_dump/beam_dump/crack_dump switch them one by one; beam_dump may be
-    an int (its own interval)."""
+    an int (its own interval). dump_buffer_no: `dump_modify ... buffer no` on every dump
+    (as the example decks): no text copy of a snapshot in memory."""
     periodic = spec["box"].get("periodic", False)
     lp = spec.get("loading_points")
     L = []
@@ -171,12 +173,18 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.
         fbrk = " f_brk" if brk else ""
         if node_dump:
             a(f"dump nodes all custom {dump_every} {outdir}/nodes.*.dump id type x y z{fbrk}")
+            if dump_buffer_no:
+                a("dump_modify nodes buffer no")
         if beam_dump:
             be = beam_dump if isinstance(beam_dump, int) and beam_dump is not True else dump_every
             a("compute beam lattice bond/local b1 b2 b3 b4\ncompute bat lattice property/local batom1 batom2")
             a(f"dump beams all local {be} {outdir}/beams.*.dump c_bat[1] c_bat[2] c_beam[1] c_beam[2] c_beam[3] c_beam[4]")
+            if dump_buffer_no:
+                a("dump_modify beams buffer no")
         if crack_dump and brk:
             a(f"dump cracks all local {dump_every} {outdir}/cracks.*.dump f_brk[*]")
+            if dump_buffer_no:
+                a("dump_modify cracks buffer no")
     if extra_run:
         a(extra_run)
     a(f"run {steps}")
