@@ -103,6 +103,11 @@ def block(nodes, periodic=True):
     return specimen("block", f"block_{int(nodes)}{'_p' if periodic else ''}", args)
 
 
+def lattice_cut(spec):
+    """comm cutoff of the lattice nodes alone: > longest wall."""
+    return round(1.2 * max(spec["lattice"]["h_um"], spec["lattice"]["l_um"]) + 10.0, 3)
+
+
 def ghost_cut(spec):
     """comm cutoff: > longest beam (tie beams of notched specimens included)."""
     lp = spec.get("loading_points") or {}
@@ -116,13 +121,17 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.
                thermo=1000, dump_every=2000, node_dump=True, beam_dump=True,
                crack_dump=True, pair_zero=False, vel_T=1.0, dt=0.0008,
                balance=None, processors=None, outdir="out", extra_pre="", extra_run="",
-               dump_buffer_no=True):
+               ghost="multi", dump_buffer_no=True):
     """Full fracture scene on a specimen. Periodic blocks just vibrate from a small
     random velocity (no loading points); notched specimens are pulled through their
     right loading point at 0.2 um/us (left one held). dump_every=0 switches off all
     dumps; node_dump/beam_dump/crack_dump switch them one by one; beam_dump may be
-    an int (its own interval). dump_buffer_no: `dump_modify ... buffer no` on every dump
-    (as the example decks): no text copy of a snapshot in memory."""
+    an int (its own interval). ghost="multi": for specimens with loading points, comm
+    mode multi with the long cutoff (tie beams) only for the loading points (atom types
+    2, 3) and the lattice cutoff for the nodes (type 1); the tie beams are listed node
+    first, so with newton_bond on the owner of the node computes them. ghost="single":
+    one cutoff (the longest tie beam) for all atoms. dump_buffer_no: `dump_modify ...
+    buffer no` on every dump (as the example decks): no text copy of a snapshot in memory."""
     periodic = spec["box"].get("periodic", False)
     lp = spec.get("loading_points")
     L = []
@@ -135,8 +144,12 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.
         a(f"processors {processors}")
     a("atom_style bpm/sphere\natom_modify map array sort 0 0.0\nspecial_bonds lj/coul 0.0 1.0 1.0\nbond_style timoshenko")
     a(f"read_data {data}")
-    a(f"comm_modify vel yes cutoff {ghost_cut(spec)}")
-    a("neighbor 1.0 bin\nneigh_modify every 1000 delay 1000 check yes")
+    if lp and ghost == "multi":
+        a("neighbor 1.0 multi\nneigh_modify every 1000 delay 1000 check yes")
+        a(f"comm_modify vel yes mode multi cutoff/multi 1 {lattice_cut(spec)} cutoff/multi 2*3 {ghost_cut(spec)}")
+    else:
+        a("neighbor 1.0 bin\nneigh_modify every 1000 delay 1000 check yes")
+        a(f"comm_modify vel yes cutoff {ghost_cut(spec)}")
     if pair_zero:
         a(f"pair_style zero {1.0 if pair_zero is True else float(pair_zero)}\npair_coeff * *")
     a("group lattice type 1")
