@@ -121,7 +121,7 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.
                thermo=1000, dump_every=2000, node_dump=True, beam_dump=True,
                crack_dump=True, pair_zero=False, vel_T=1.0, dt=0.0008,
                balance=None, processors=None, outdir="out", extra_pre="", extra_run="",
-               ghost="multi", dump_buffer_no=True):
+               ghost="multi", dump_buffer_no=True, damp_in_gear=True):
     """Full fracture scene on a specimen. Periodic blocks just vibrate from a small
     random velocity (no loading points); notched specimens are pulled through their
     right loading point at 0.2 um/us (left one held). dump_every=0 switches off all
@@ -131,7 +131,10 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.
     2, 3) and the lattice cutoff for the nodes (type 1); the tie beams are listed node
     first, so with newton_bond on the owner of the node computes them. ghost="single":
     one cutoff (the longest tie beam) for all atoms. dump_buffer_no: `dump_modify ...
-    buffer no` on every dump (as the example decks): no text copy of a snapshot in memory."""
+    buffer no` on every dump (as the example decks): no text copy of a snapshot in memory.
+    damp_in_gear: the drag and the 2d constraint by fix gear's `damp gamma gamma lattice
+    enforce2d` (one pass over the atoms, as examples/common/tension.lmp) instead of fix
+    viscous + viscous/sphere + enforce2d (identical results, test_gear_damp.py)."""
     periodic = spec["box"].get("periodic", False)
     lp = spec.get("loading_points")
     L = []
@@ -161,16 +164,19 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.
         a(f"group left id {lp['left_id']}\ngroup right id {lp['right_id']}")
     if vel_T:
         a(f"velocity lattice create {vel_T} 4711 dist gaussian")
+    fused = gear and damp_in_gear
     if gear:
-        a("fix gear all gear disc")
+        a("fix gear all gear disc" + (f" damp {damp} {damp} lattice" if fused and damp else "")
+          + (" enforce2d" if fused else ""))
     else:
         a("fix nve all nve/bpm/sphere disc")
     if lp:
         a("fix hold left setforce 0.0 0.0 0.0\nfix pull right setforce 0.0 0.0 0.0")
         a("velocity right set 0.2 0.0 0.0")
-    if damp:
+    if damp and not fused:
         a(f"fix damp lattice viscous {damp}\nfix rdamp lattice viscous/sphere {damp}")
-    a("fix 2d all enforce2d")
+    if not fused:
+        a("fix 2d all enforce2d")
     a(f"timestep {dt}")
     if balance and balance.get("dynamic"):
         a(balance["dynamic"])

@@ -41,12 +41,20 @@ namespace Gear = WoodBeam::Gear;
 
 static constexpr double RUNAWAY = 1.0;    // max |v| dt / radius and |omega| dt per step
 
+static bool is_keyword(const char *word)
+{
+  for (const char *k : {"disc", "sphere", "check", "start", "omega_max", "damp", "enforce2d"})
+    if (strcmp(word, k) == 0) return true;
+  return false;
+}
+
 /* ---------------------------------------------------------------------- */
 
 FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gstate(nullptr), inertia(0.5), check_every(100),
     start_mode(START_ZERO), omega_max_user(0.0), omega_max(0.0), dtcrit(0.0),
-    omega_source("none"), ftm2v(1.0)
+    omega_source("none"), ftm2v(1.0), damp_flag(0), gamma_t(0.0), gamma_r(0.0),
+    damp_group(nullptr), damp_groupbit(0), flag2d(0)
 {
   if (domain->dimension != 2)
     error->all(FLERR, "Fix gear requires a 2d simulation (dimension 2), this one is {}d",
@@ -83,10 +91,34 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
       omega_max_user = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (omega_max_user <= 0.0) error->all(FLERR, "Fix gear omega_max must be > 0");
       iarg += 2;
+    } else if (strcmp(arg[iarg], "damp") == 0) {
+      // damp gamma_t gamma_r [group-ID]
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix gear damp", error);
+      gamma_t = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      gamma_r = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(gamma_t >= 0.0) || !(gamma_r >= 0.0) || !std::isfinite(gamma_t) ||
+          !std::isfinite(gamma_r))
+        error->all(FLERR,
+                   "Fix gear damp gamma_t and gamma_r must be finite and >= 0, not {} and {}",
+                   arg[iarg + 1], arg[iarg + 2]);
+      damp_flag = 1;
+      iarg += 3;
+      if (iarg < narg && !is_keyword(arg[iarg])) {
+        if (group->find(arg[iarg]) < 0)
+          error->all(FLERR,
+                     "Fix gear damp group '{}' does not exist (damp gamma_t gamma_r [group-ID])",
+                     arg[iarg]);
+        delete[] damp_group;
+        damp_group = utils::strdup(arg[iarg]);
+        iarg++;
+      }
+    } else if (strcmp(arg[iarg], "enforce2d") == 0) {
+      flag2d = 1;
+      iarg++;
     } else
       error->all(FLERR,
-                 "Unknown fix gear keyword '{}' (expected disc, sphere, check, start or "
-                 "omega_max)",
+                 "Unknown fix gear keyword '{}' (expected disc, sphere, check, start, "
+                 "omega_max, damp or enforce2d)",
                  arg[iarg]);
   }
 
@@ -114,6 +146,7 @@ FixGear::~FixGear()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(gstate);
+  delete[] damp_group;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -148,6 +181,24 @@ void FixGear::init()
                "Fix gear requires finite-size particles with radius > 0 and mass > 0 ({} atoms "
                "of group {} are not)",
                allbad, group->names[igroup]);
+
+  damp_groupbit = groupbit;
+  if (damp_flag && damp_group) {
+    const int ig = group->find(damp_group);
+    if (ig < 0) error->all(FLERR, "Fix gear damp group '{}' does not exist any more", damp_group);
+    damp_groupbit = group->bitmask[ig];
+    // the drag is applied inside fix gear's loop: atoms it does not integrate get none
+    int outside = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((mask[i] & damp_groupbit) && !(mask[i] & groupbit)) outside++;
+    int alloutside;
+    MPI_Allreduce(&outside, &alloutside, 1, MPI_INT, MPI_SUM, world);
+    if (alloutside)
+      error->all(FLERR,
+                 "Fix gear damp group '{}' has {} atoms outside the fix group '{}': fix gear "
+                 "damps only the atoms it integrates (use fix viscous for the others)",
+                 damp_group, alloutside, group->names[igroup]);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -170,6 +221,44 @@ void FixGear::setup(int /*vflag*/)
 {
   sync_theta_with_quat();
   stability_estimate();
+  // as fix viscous, viscous/sphere and enforce2d do in their setup(): the forces of the
+  // setup (used by the start of the Gear state and by output) include the drag
+  if (damp_flag || flag2d) damp_and_2d();
+}
+
+/* ----------------------------------------------------------------------
+   drag and 2d constraint of the setup forces; in a step the same operations
+   are done inside the corrector loop (final_integrate)
+------------------------------------------------------------------------- */
+
+void FixGear::damp_and_2d()
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  int *mask = atom->mask;
+  int nlocal = atom->nlocal;
+  if (igroup == atom->firstgroup) nlocal = atom->nfirst;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (damp_flag && (mask[i] & damp_groupbit)) {
+      f[i][0] -= gamma_t * v[i][0];
+      f[i][1] -= gamma_t * v[i][1];
+      f[i][2] -= gamma_t * v[i][2];
+      torque[i][0] -= gamma_r * omega[i][0];
+      torque[i][1] -= gamma_r * omega[i][1];
+      torque[i][2] -= gamma_r * omega[i][2];
+    }
+    if (flag2d) {
+      v[i][2] = 0.0;
+      f[i][2] = 0.0;
+      omega[i][0] = 0.0;
+      omega[i][1] = 0.0;
+      torque[i][0] = 0.0;
+      torque[i][1] = 0.0;
+    }
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -234,9 +323,32 @@ void FixGear::final_integrate()
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
   const Gear::Coeffs k = gk;
+  const int damp = damp_flag;
+  const int damp_bit = damp_groupbit;
+  const int twod = flag2d;
+  const double gt = gamma_t, gr = gamma_r;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    // the drag of fix viscous and viscous/sphere on the predicted velocities, and the
+    // constraint of fix enforce2d, in that order: the same operations those fixes do in
+    // post_force, here after every post_force fix, in this one pass over the atoms
+    if (damp && (mask[i] & damp_bit)) {
+      f[i][0] -= gt * v[i][0];
+      f[i][1] -= gt * v[i][1];
+      f[i][2] -= gt * v[i][2];
+      torque[i][0] -= gr * omega[i][0];
+      torque[i][1] -= gr * omega[i][1];
+      torque[i][2] -= gr * omega[i][2];
+    }
+    if (twod) {
+      v[i][2] = 0.0;
+      f[i][2] = 0.0;
+      omega[i][0] = 0.0;
+      omega[i][1] = 0.0;
+      torque[i][0] = 0.0;
+      torque[i][1] = 0.0;
+    }
     double *s = gstate[i];
     const double minv = ftm2v / rmass[i];
     const double ax = f[i][0] * minv;

@@ -59,8 +59,14 @@ class FixGear : public Fix {
   const char *omega_source;
   WoodBeam::Gear::Coeffs gk;
   double ftm2v;
+  int damp_flag;             // 1 = apply -gamma_t v and -gamma_r omega (fix viscous, viscous/sphere)
+  double gamma_t, gamma_r;   // translational and rotational drag coefficients
+  char *damp_group;          // group of the damped atoms (nullptr = fix group)
+  int damp_groupbit;
+  int flag2d;                // 1 = zero v_z, f_z, omega_x,y, torque_x,y (fix enforce2d)
 
   void init_atom(int);
+  void damp_and_2d();
   void stability_estimate();
   void sync_theta_with_quat();
   void check_blowup();
