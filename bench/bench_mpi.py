@@ -10,8 +10,10 @@
      shift   brick + `balance 1.0 shift x 10 1.05` before the run
      rcb     comm_style tiled + `balance 1.0 rcb` + `fix balance 1000 1.05 rcb`
    plus np 1 as the reference of its strong-scaling efficiency. The comm cutoff must
-   exceed the longest tie beam (JSON loading_points.ties.length_max_um, ~1.5 mm here),
-   so each rank holds most of the other rank's atoms as ghosts: Nghost is reported.
+   exceed the longest tie beam (JSON loading_points.ties.length_max_um, ~1.5 mm here);
+   with comm mode multi (scene default) only the loading points (types 2, 3) use it, the
+   lattice nodes use 1.2 x longest wall + 10 um; `none_single` (np 1 and 2) is the
+   former setup, the long cutoff for every atom. Nghost is reported.
 
 Variants alternate (A B A B ...), best of --repeat. The machine has 2 cores and is
 shared: np 2 uses both, so anything else running lowers the np 2 numbers.
@@ -70,23 +72,33 @@ def main():
     bal = {"none": None,
            "shift": dict(static="balance 1.0 shift x 10 1.05"),
            "rcb": dict(tiled=True, static="balance 1.0 rcb", dynamic="fix bal all balance 1000 1.05 rcb")}
+    # ghost multi (default of the scene and the decks): the long cutoff only for the
+    # loading points; single: the long cutoff for every atom (before)
     decks = {k: C.scene_deck(dr, jr, R, thermo=R, balance=b, **nodump) for k, b in bal.items()}
-    variants = {"np1": lambda: C.run_lmp(decks["none"], "mpi_rt_np1", 1)}
-    for k in bal:
+    decks["none_single"] = C.scene_deck(dr, jr, R, thermo=R, ghost="single", **nodump)
+    variants = {"np1": lambda: C.run_lmp(decks["none"], "mpi_rt_np1", 1),
+                "np1_single": lambda: C.run_lmp(decks["none_single"], "mpi_rt_np1_single", 1)}
+    for k in decks:
         variants[f"np2_{k}"] = (lambda k=k: C.run_lmp(decks[k], f"mpi_rt_np2_{k}", 2))
     alt = C.alternate(variants, a.repeat)
     best = {k: alt[k]["best"] for k in alt}
     t_none = best["np2_none"]["loop_s"]
+    ref1 = {k: best["np1_single" if k.endswith("_single") else "np1"]["loop_s"] for k in best}
     res["balance"] = dict(
         runs=C.strip_runs(alt), atoms=jr["counts"]["atoms"], steps=R, ghost_cut_um=C.ghost_cut(jr),
+        lattice_cut_um=C.lattice_cut(jr),
         loop_s={k: best[k]["loop_s"] for k in best},
-        gain_over_none={k: t_none / best[k]["loop_s"] for k in ("np2_shift", "np2_rcb")},
-        strong_efficiency={k: best["np1"]["loop_s"] / (2 * best[k]["loop_s"]) for k in best if k != "np1"},
+        gain_over_none={k: t_none / best[k]["loop_s"] for k in ("np2_shift", "np2_rcb", "np2_none_single")},
+        multi_over_single={"np1": best["np1_single"]["loop_s"] / best["np1"]["loop_s"],
+                           "np2": best["np2_none_single"]["loop_s"] / best["np2_none"]["loop_s"]},
+        strong_efficiency={k: ref1[k] / (2 * best[k]["loop_s"]) for k in best if not k.startswith("np1")},
         nlocal_minmax={k: best[k].get("nlocal", [0, 0, 0])[1:] for k in best},
         nghost={k: best[k].get("nghost") for k in best},
         comm_pct={k: best[k]["sections"]["Comm"]["pct"] for k in best},
         bond_max_over_min={k: C.sec(best[k], "Bond", "max") / max(C.sec(best[k], "Bond", "min"), 1e-12) for k in best})
     rb = res["balance"]
+    C.log("RATIOS mpi ghost multi over single (rt): " + ", ".join(
+        f"{k} {v:.3f}x" for k, v in rb["multi_over_single"].items()))
     C.log("RATIOS mpi balance (rt, np 2): " + ", ".join(
         f"{k}: {rb['gain_over_none'][k]:.3f}x vs none" for k in rb["gain_over_none"]) +
         "; strong efficiency " + ", ".join(f"{k} {v:.3f}" for k, v in rb["strong_efficiency"].items()) +

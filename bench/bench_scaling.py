@@ -2,8 +2,10 @@
 """Cost of the full fracture scene against size: ns per node-step, exponent, memory per node.
 
 Scene (common.scene_deck): periodic block (tools/woodspec_cli.py block --periodic),
-bond_style timoshenko, fix gear, fix beam/break checked every step, fix viscous +
-viscous/sphere, enforce2d, no pair style; the block *vibrates* from a small random
+bond_style timoshenko, fix gear with the drag and the 2d constraint in its own loop
+(`damp 50 50 lattice enforce2d`), fix beam/break checked every step, no pair style;
+side by side (unless --no-separate) the former scene with fix viscous + viscous/sphere
++ enforce2d (identical results, three more passes over the atoms); the block *vibrates* from a small random
 velocity (velocity create 1 K: no beam breaks, the breaking check still runs on every
 beam every step). Output at the examples' rates: thermo 1000, dump custom of the nodes,
 dump local of every beam (compute bond/local) and of the cracks every 2000 steps.
@@ -39,6 +41,8 @@ def main():
     ap.add_argument("--min-steps", type=int, default=100)
     ap.add_argument("--max-steps", type=int, default=20000)
     ap.add_argument("--quick", action="store_true", help="1e3..1e5 nodes, 3e6 node-steps, 1 repeat")
+    ap.add_argument("--no-separate", action="store_true",
+                    help="do not run the former scene (fix viscous + viscous/sphere + enforce2d)")
     a = ap.parse_args()
     if a.quick:
         C.use_quick_results()
@@ -51,16 +55,22 @@ def main():
         specs[int(n)] = (data, js)
         C.log(f"block ~{int(n)}: {js['counts']['atoms']} nodes, {js['counts']['bonds']} beams")
 
-    def make(n):
+    def make(n, fused=True):
         data, js = specs[n]
         N = js["counts"]["atoms"]
         S = int(min(a.max_steps, max(a.min_steps, round(a.node_steps / N))))
         S = max(2, S - S % 2)
         half = S // 2
-        deck = C.scene_deck(data, js, S, thermo=half, dump_every=half)
-        return lambda: C.run_lmp(deck, f"scaling_{n}")
+        deck = C.scene_deck(data, js, S, thermo=half, dump_every=half, damp_in_gear=fused)
+        return lambda: C.run_lmp(deck, f"scaling_{n}{'' if fused else '_sep'}")
 
-    variants = {f"{n}": make(n) for n in specs}
+    # the scene (fix gear damp ... enforce2d) and, side by side, the former scene with
+    # fix viscous + viscous/sphere + enforce2d (same results, three more passes)
+    variants = {}
+    for n in specs:
+        variants[f"{n}"] = make(n)
+        if not a.no_separate:
+            variants[f"{n}_sep"] = make(n, fused=False)
     alt = C.alternate(variants, a.repeat, label="N~")
 
     rows = []
@@ -82,12 +92,30 @@ def main():
               f"LAMMPS mem {row['mem_mb'][2] if row['mem_mb'] else '?'} MB  maxRSS {row['max_rss_mb']:.0f} MB  "
               f"Bond {row['pct'].get('Bond')}% Modify {row['pct'].get('Modify')}% Output {row['pct'].get('Output')}%")
 
+    sep = {}
+    if not a.no_separate:
+        for r in rows:
+            b = alt[f"{r['target']}_sep"]["best"]
+            N, S = b["atoms"], b["steps"]
+            out = C.sec(b, "Output")
+            ns = ((b["loop_s"] - out) / (N * S) + (out / 2.0) / (N * 2000.0)) * 1e9
+            sep[r["target"]] = dict(ns_per_node_step=ns, loop_s=b["loop_s"],
+                                    median_loop_s=alt[f"{r['target']}_sep"]["median_loop_s"],
+                                    modify_pct=b["sections"].get("Modify", {}).get("pct"),
+                                    separate_over_fused=ns / r["ns_per_node_step"])
+            C.log(f"N={N:8d}  separate fixes: {ns:7.1f} ns/node-step, {sep[r['target']]['separate_over_fused']:.3f}x "
+                  f"the fused scene (Modify {sep[r['target']]['modify_pct']}% vs {r['pct'].get('Modify')}%)")
+
     Ns = np.array([r["nodes"] for r in rows], float)
     tps = np.array([r["loop_s"] / r["steps"] for r in rows])
     # exponent of the compute part (output amortised as above)
     tps_amort = np.array([r["ns_per_node_step"] * 1e-9 * r["nodes"] for r in rows])
     expo = float(np.polyfit(np.log(Ns), np.log(tps_amort), 1)[0])
     expo_raw = float(np.polyfit(np.log(Ns), np.log(tps), 1)[0])
+    expo_sep = None
+    if sep:
+        tps_sep = np.array([sep[r["target"]]["ns_per_node_step"] * 1e-9 * r["nodes"] for r in rows])
+        expo_sep = float(np.polyfit(np.log(Ns), np.log(tps_sep), 1)[0])
     i0, i1 = int(np.argmin(Ns)), int(np.argmax(Ns))
     rss = [r["max_rss_mb"] for r in rows]
     mem = [r["mem_mb"][2] for r in rows]
@@ -104,9 +132,13 @@ def main():
                largest_nodump=dict(max_rss_mb=nodump_rss, mem_mb=nodump.get("mem_mb"),
                                    rss_bytes_per_node=nodump_rss * 1024 * 1024 / Ns[i1]),
                scene="periodic block, vibrating from velocity create 1 K (no breaks), gear + beam/break "
-                     "every step + viscous + viscous/sphere + enforce2d; output amortised to thermo 1000 "
+                     "every step, damping and 2d constraint by fix gear damp ... enforce2d (former "
+                     "scene: fix viscous + viscous/sphere + enforce2d, side by side); output amortised to thermo 1000 "
                      "and dumps (nodes, beams, cracks) every 2000 steps",
                rows=rows, exponent=expo, exponent_raw=expo_raw,
+               separate_fixes=dict(rows=sep, exponent=expo_sep,
+                                   what="fix viscous + viscous/sphere + enforce2d instead of fix gear "
+                                        "damp ... enforce2d (identical results)") if sep else None,
                rss_bytes_per_node=rss_per_node, lammps_mem_bytes_per_node=mem_per_node,
                max_rss_mb_largest=rss[i1], nodes_largest=int(Ns[i1]),
                runs=C.strip_runs(alt))
@@ -114,6 +146,9 @@ def main():
           f"ns/node-step largest/smallest = {rows[i1]['ns_per_node_step'] / rows[i0]['ns_per_node_step']:.2f}; "
           f"memory {rss_per_node:.0f} B/node (max RSS), {mem_per_node:.0f} B/node (LAMMPS); "
           f"max RSS at N={int(Ns[i1])}: {rss[i1]:.0f} MB with dumps, {nodump_rss:.0f} MB without")
+    if sep:
+        C.log(f"RATIOS bench_scaling separate fixes: exponent {expo_sep:.3f} (fused {expo:.3f}); separate/fused "
+              + ", ".join(f"N~{k}: {v['separate_over_fused']:.3f}" for k, v in sep.items()))
     C.save("bench_scaling", res)
     try:
         import matplotlib
