@@ -51,7 +51,7 @@ static bool is_keyword(const char *word)
 /* ---------------------------------------------------------------------- */
 
 FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), gstate(nullptr), inertia(0.5), check_every(100),
+    Fix(lmp, narg, arg), gstate(nullptr), gflag(nullptr), inertia(0.5), check_every(100),
     start_mode(START_ZERO), omega_max_user(0.0), omega_max(0.0), dtcrit(0.0),
     omega_source("none"), ftm2v(1.0), damp_flag(0), gamma_t(0.0), gamma_r(0.0),
     damp_group(nullptr), damp_groupbit(0), flag2d(0)
@@ -146,6 +146,7 @@ FixGear::~FixGear()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(gstate);
+  memory->destroy(gflag);
   delete[] damp_group;
 }
 
@@ -265,7 +266,7 @@ void FixGear::damp_and_2d()
 
 void FixGear::init_atom(int i)
 {
-  double *s = gstate[i];
+  double *s = state(i);
   const double m = atom->rmass[i];
   const double r = atom->radius[i];
   const double *f = atom->f[i];
@@ -276,7 +277,7 @@ void FixGear::init_atom(int i)
   s[TH] = 2.0 * atan2(q[3], q[0]);
   s[TA] = atom->torque[i][2] * ftm2v / (inertia * m * r * r);
   s[TB] = s[TC] = 0.0;
-  s[FLAG] = (start_mode == START_JERK) ? 1.0 : 2.0;
+  gflag[i] = (start_mode == START_JERK) ? 1 : 2;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -294,8 +295,8 @@ void FixGear::initial_integrate(int /*vflag*/)
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    double *s = gstate[i];
-    if (s[FLAG] == 0.0) init_atom(i);
+    double *s = state(i);
+    if (gflag[i] == 0) init_atom(i);
     Gear::predict(k, x[i][0], v[i][0], s[AX], s[BX], s[CX]);
     Gear::predict(k, x[i][1], v[i][1], s[AY], s[BY], s[CY]);
     Gear::predict(k, s[TH], omega[i][2], s[TA], s[TB], s[TC]);
@@ -349,16 +350,16 @@ void FixGear::final_integrate()
       torque[i][0] = 0.0;
       torque[i][1] = 0.0;
     }
-    double *s = gstate[i];
+    double *s = state(i);
     const double minv = ftm2v / rmass[i];
     const double ax = f[i][0] * minv;
     const double ay = f[i][1] * minv;
     const double at = torque[i][2] * minv / (inertia * radius[i] * radius[i]);
-    if (s[FLAG] == 1.0) {
+    if (gflag[i] == 1) {
       Gear::start_jerk(k, ax, x[i][0], v[i][0], s[AX], s[BX]);
       Gear::start_jerk(k, ay, x[i][1], v[i][1], s[AY], s[BY]);
       Gear::start_jerk(k, at, s[TH], omega[i][2], s[TA], s[TB]);
-      s[FLAG] = 2.0;
+      gflag[i] = 2;
     }
     Gear::correct(k, ax, x[i][0], v[i][0], s[AX], s[BX], s[CX]);
     Gear::correct(k, ay, x[i][1], v[i][1], s[AY], s[BY], s[CY]);
@@ -394,7 +395,7 @@ void FixGear::check_blowup()
   double local[2] = {0.0, 0.0};    // non-finite count, max runaway ratio
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double sum = x[i][0] + x[i][1] + v[i][0] + v[i][1] + omega[i][2] + gstate[i][TH];
+    const double sum = x[i][0] + x[i][1] + v[i][0] + v[i][1] + omega[i][2] + state(i)[TH];
     if (!std::isfinite(sum)) {
       local[0] += 1.0;
       continue;
@@ -503,8 +504,8 @@ void FixGear::sync_theta_with_quat()
   int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    double *s = gstate[i];
-    if (s[FLAG] == 0.0) continue;
+    double *s = state(i);
+    if (gflag[i] == 0) continue;
     const double h = 0.5 * s[TH];
     const double c = cos(h), sn = sin(h);
     const double *q = quat[i];
@@ -542,33 +543,41 @@ double FixGear::compute_vector(int n)
 
 double FixGear::memory_usage()
 {
-  return (double) atom->nmax * NSTATE * sizeof(double);
+  return (double) atom->nmax * (NVAL * sizeof(double) + sizeof(signed char));
 }
 
 void FixGear::grow_arrays(int nmax)
 {
-  memory->grow(gstate, nmax, NSTATE, "fix_gear:gstate");
+  memory->grow(gstate, (bigint) nmax * NVAL, "fix_gear:gstate");
+  memory->grow(gflag, nmax, "fix_gear:gflag");
 }
 
 void FixGear::copy_arrays(int i, int j, int /*delflag*/)
 {
-  memcpy(gstate[j], gstate[i], NSTATE * sizeof(double));
+  memcpy(state(j), state(i), NVAL * sizeof(double));
+  gflag[j] = gflag[i];
 }
 
 void FixGear::set_arrays(int i)
 {
-  for (int k = 0; k < NSTATE; k++) gstate[i][k] = 0.0;
+  double *s = state(i);
+  for (int k = 0; k < NVAL; k++) s[k] = 0.0;
+  gflag[i] = 0;
 }
 
 int FixGear::pack_exchange(int i, double *buf)
 {
-  for (int k = 0; k < NSTATE; k++) buf[k] = gstate[i][k];
+  const double *s = state(i);
+  for (int k = 0; k < NVAL; k++) buf[k] = s[k];
+  buf[FLAG] = (double) gflag[i];
   return NSTATE;
 }
 
 int FixGear::unpack_exchange(int nlocal, double *buf)
 {
-  for (int k = 0; k < NSTATE; k++) gstate[nlocal][k] = buf[k];
+  double *s = state(nlocal);
+  for (int k = 0; k < NVAL; k++) s[k] = buf[k];
+  gflag[nlocal] = (signed char) buf[FLAG];
   return NSTATE;
 }
 
@@ -576,7 +585,9 @@ int FixGear::pack_restart(int i, double *buf)
 {
   // buf[0] = size, the convention all fixes use for atom->extra
   buf[0] = NSTATE + 1;
-  for (int k = 0; k < NSTATE; k++) buf[k + 1] = gstate[i][k];
+  const double *s = state(i);
+  for (int k = 0; k < NVAL; k++) buf[k + 1] = s[k];
+  buf[FLAG + 1] = (double) gflag[i];
   return NSTATE + 1;
 }
 
@@ -586,7 +597,9 @@ void FixGear::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   m++;
-  for (int k = 0; k < NSTATE; k++) gstate[nlocal][k] = extra[nlocal][m++];
+  double *s = state(nlocal);
+  for (int k = 0; k < NVAL; k++) s[k] = extra[nlocal][m++];
+  gflag[nlocal] = (signed char) extra[nlocal][m];
 }
 
 int FixGear::size_restart(int /*nlocal*/)

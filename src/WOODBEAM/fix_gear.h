@@ -24,6 +24,9 @@ class FixGear : public Fix {
   // per-atom state: physical higher derivatives (v and omega live in atom->v, atom->omega)
   enum { AX, AY, BX, BY, CX, CY, TH, TA, TB, TC, FLAG, NSTATE };
   // FLAG: 0 = not initialised, 1 = initialised, first step pending (start jerk), 2 = running
+  // stored as NVAL doubles (AX..TC) in gstate and one byte in gflag (memory: 81 instead of
+  // 96 bytes per atom); exchange and restart buffers carry all NSTATE values, FLAG last
+  static constexpr int NVAL = FLAG;
   enum { START_ZERO, START_JERK };
 
   FixGear(class LAMMPS *, int, char **);
@@ -49,7 +52,8 @@ class FixGear : public Fix {
   int maxsize_restart() override;
 
  protected:
-  double **gstate;           // per-atom Gear state, NSTATE values
+  double *gstate;            // per-atom Gear state, NVAL values per atom (flat)
+  signed char *gflag;        // per-atom FLAG
   double inertia;            // I = inertia * m * r^2
   int check_every;           // blow-up check interval (0 = off)
   int start_mode;
@@ -65,6 +69,7 @@ class FixGear : public Fix {
   int damp_groupbit;
   int flag2d;                // 1 = zero v_z, f_z, omega_x,y, torque_x,y (fix enforce2d)
 
+  double *state(int i) { return gstate + (bigint) i * NVAL; }
   void init_atom(int);
   void damp_and_2d();
   void stability_estimate();
