@@ -103,6 +103,11 @@ def block(nodes, periodic=True):
     return specimen("block", f"block_{int(nodes)}{'_p' if periodic else ''}", args)
 
 
+def lattice_cut(spec):
+    """comm cutoff of the lattice nodes alone: > longest wall."""
+    return round(1.2 * max(spec["lattice"]["h_um"], spec["lattice"]["l_um"]) + 10.0, 3)
+
+
 def ghost_cut(spec):
     """comm cutoff: > longest beam (tie beams of notched specimens included)."""
     lp = spec.get("loading_points") or {}
@@ -115,12 +120,21 @@ def ghost_cut(spec):
 def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.0,
                thermo=1000, dump_every=2000, node_dump=True, beam_dump=True,
                crack_dump=True, pair_zero=False, vel_T=1.0, dt=0.0008,
-               balance=None, processors=None, outdir="out", extra_pre="", extra_run=""):
+               balance=None, processors=None, outdir="out", extra_pre="", extra_run="",
+               ghost="multi", dump_buffer_no=True, damp_in_gear=True):
     """Full fracture scene on a specimen. Periodic blocks just vibrate from a small
     random velocity (no loading points); notched specimens are pulled through their
     right loading point at 0.2 um/us (left one held). dump_every=0 switches off all
     dumps; node_dump/beam_dump/crack_dump switch them one by one; beam_dump may be
-    an int (its own interval)."""
+    an int (its own interval). ghost="multi": for specimens with loading points, comm
+    mode multi with the long cutoff (tie beams) only for the loading points (atom types
+    2, 3) and the lattice cutoff for the nodes (type 1); the tie beams are listed node
+    first, so with newton_bond on the owner of the node computes them. ghost="single":
+    one cutoff (the longest tie beam) for all atoms. dump_buffer_no: `dump_modify ...
+    buffer no` on every dump (as the example decks): no text copy of a snapshot in memory.
+    damp_in_gear: the drag and the 2d constraint by fix gear's `damp gamma gamma lattice
+    enforce2d` (one pass over the atoms, as examples/common/tension.lmp) instead of fix
+    viscous + viscous/sphere + enforce2d (identical results, test_gear_damp.py)."""
     periodic = spec["box"].get("periodic", False)
     lp = spec.get("loading_points")
     L = []
@@ -133,8 +147,12 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.
         a(f"processors {processors}")
     a("atom_style bpm/sphere\natom_modify map array sort 0 0.0\nspecial_bonds lj/coul 0.0 1.0 1.0\nbond_style timoshenko")
     a(f"read_data {data}")
-    a(f"comm_modify vel yes cutoff {ghost_cut(spec)}")
-    a("neighbor 1.0 bin\nneigh_modify every 1000 delay 1000 check yes")
+    if lp and ghost == "multi":
+        a("neighbor 1.0 multi\nneigh_modify every 1000 delay 1000 check yes")
+        a(f"comm_modify vel yes mode multi cutoff/multi 1 {lattice_cut(spec)} cutoff/multi 2*3 {ghost_cut(spec)}")
+    else:
+        a("neighbor 1.0 bin\nneigh_modify every 1000 delay 1000 check yes")
+        a(f"comm_modify vel yes cutoff {ghost_cut(spec)}")
     if pair_zero:
         a(f"pair_style zero {1.0 if pair_zero is True else float(pair_zero)}\npair_coeff * *")
     a("group lattice type 1")
@@ -146,16 +164,19 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.
         a(f"group left id {lp['left_id']}\ngroup right id {lp['right_id']}")
     if vel_T:
         a(f"velocity lattice create {vel_T} 4711 dist gaussian")
+    fused = gear and damp_in_gear
     if gear:
-        a("fix gear all gear disc")
+        a("fix gear all gear disc" + (f" damp {damp} {damp} lattice" if fused and damp else "")
+          + (" enforce2d" if fused else ""))
     else:
         a("fix nve all nve/bpm/sphere disc")
     if lp:
         a("fix hold left setforce 0.0 0.0 0.0\nfix pull right setforce 0.0 0.0 0.0")
         a("velocity right set 0.2 0.0 0.0")
-    if damp:
+    if damp and not fused:
         a(f"fix damp lattice viscous {damp}\nfix rdamp lattice viscous/sphere {damp}")
-    a("fix 2d all enforce2d")
+    if not fused:
+        a("fix 2d all enforce2d")
     a(f"timestep {dt}")
     if balance and balance.get("dynamic"):
         a(balance["dynamic"])
@@ -171,12 +192,18 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.
         fbrk = " f_brk" if brk else ""
         if node_dump:
             a(f"dump nodes all custom {dump_every} {outdir}/nodes.*.dump id type x y z{fbrk}")
+            if dump_buffer_no:
+                a("dump_modify nodes buffer no")
         if beam_dump:
             be = beam_dump if isinstance(beam_dump, int) and beam_dump is not True else dump_every
             a("compute beam lattice bond/local b1 b2 b3 b4\ncompute bat lattice property/local batom1 batom2")
             a(f"dump beams all local {be} {outdir}/beams.*.dump c_bat[1] c_bat[2] c_beam[1] c_beam[2] c_beam[3] c_beam[4]")
+            if dump_buffer_no:
+                a("dump_modify beams buffer no")
         if crack_dump and brk:
             a(f"dump cracks all local {dump_every} {outdir}/cracks.*.dump f_brk[*]")
+            if dump_buffer_no:
+                a("dump_modify cracks buffer no")
     if extra_run:
         a(extra_run)
     a(f"run {steps}")

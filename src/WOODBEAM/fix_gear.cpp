@@ -41,12 +41,20 @@ namespace Gear = WoodBeam::Gear;
 
 static constexpr double RUNAWAY = 1.0;    // max |v| dt / radius and |omega| dt per step
 
+static bool is_keyword(const char *word)
+{
+  for (const char *k : {"disc", "sphere", "check", "start", "omega_max", "damp", "enforce2d"})
+    if (strcmp(word, k) == 0) return true;
+  return false;
+}
+
 /* ---------------------------------------------------------------------- */
 
 FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), gstate(nullptr), inertia(0.5), check_every(100),
+    Fix(lmp, narg, arg), gstate(nullptr), gflag(nullptr), inertia(0.5), check_every(100),
     start_mode(START_ZERO), omega_max_user(0.0), omega_max(0.0), dtcrit(0.0),
-    omega_source("none"), ftm2v(1.0)
+    omega_source("none"), ftm2v(1.0), damp_flag(0), gamma_t(0.0), gamma_r(0.0),
+    damp_group(nullptr), damp_groupbit(0), flag2d(0)
 {
   if (domain->dimension != 2)
     error->all(FLERR, "Fix gear requires a 2d simulation (dimension 2), this one is {}d",
@@ -83,10 +91,34 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
       omega_max_user = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (omega_max_user <= 0.0) error->all(FLERR, "Fix gear omega_max must be > 0");
       iarg += 2;
+    } else if (strcmp(arg[iarg], "damp") == 0) {
+      // damp gamma_t gamma_r [group-ID]
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix gear damp", error);
+      gamma_t = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      gamma_r = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(gamma_t >= 0.0) || !(gamma_r >= 0.0) || !std::isfinite(gamma_t) ||
+          !std::isfinite(gamma_r))
+        error->all(FLERR,
+                   "Fix gear damp gamma_t and gamma_r must be finite and >= 0, not {} and {}",
+                   arg[iarg + 1], arg[iarg + 2]);
+      damp_flag = 1;
+      iarg += 3;
+      if (iarg < narg && !is_keyword(arg[iarg])) {
+        if (group->find(arg[iarg]) < 0)
+          error->all(FLERR,
+                     "Fix gear damp group '{}' does not exist (damp gamma_t gamma_r [group-ID])",
+                     arg[iarg]);
+        delete[] damp_group;
+        damp_group = utils::strdup(arg[iarg]);
+        iarg++;
+      }
+    } else if (strcmp(arg[iarg], "enforce2d") == 0) {
+      flag2d = 1;
+      iarg++;
     } else
       error->all(FLERR,
-                 "Unknown fix gear keyword '{}' (expected disc, sphere, check, start or "
-                 "omega_max)",
+                 "Unknown fix gear keyword '{}' (expected disc, sphere, check, start, "
+                 "omega_max, damp or enforce2d)",
                  arg[iarg]);
   }
 
@@ -114,6 +146,8 @@ FixGear::~FixGear()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(gstate);
+  memory->destroy(gflag);
+  delete[] damp_group;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -148,6 +182,24 @@ void FixGear::init()
                "Fix gear requires finite-size particles with radius > 0 and mass > 0 ({} atoms "
                "of group {} are not)",
                allbad, group->names[igroup]);
+
+  damp_groupbit = groupbit;
+  if (damp_flag && damp_group) {
+    const int ig = group->find(damp_group);
+    if (ig < 0) error->all(FLERR, "Fix gear damp group '{}' does not exist any more", damp_group);
+    damp_groupbit = group->bitmask[ig];
+    // the drag is applied inside fix gear's loop: atoms it does not integrate get none
+    int outside = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((mask[i] & damp_groupbit) && !(mask[i] & groupbit)) outside++;
+    int alloutside;
+    MPI_Allreduce(&outside, &alloutside, 1, MPI_INT, MPI_SUM, world);
+    if (alloutside)
+      error->all(FLERR,
+                 "Fix gear damp group '{}' has {} atoms outside the fix group '{}': fix gear "
+                 "damps only the atoms it integrates (use fix viscous for the others)",
+                 damp_group, alloutside, group->names[igroup]);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -170,13 +222,51 @@ void FixGear::setup(int /*vflag*/)
 {
   sync_theta_with_quat();
   stability_estimate();
+  // as fix viscous, viscous/sphere and enforce2d do in their setup(): the forces of the
+  // setup (used by the start of the Gear state and by output) include the drag
+  if (damp_flag || flag2d) damp_and_2d();
+}
+
+/* ----------------------------------------------------------------------
+   drag and 2d constraint of the setup forces; in a step the same operations
+   are done inside the corrector loop (final_integrate)
+------------------------------------------------------------------------- */
+
+void FixGear::damp_and_2d()
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  int *mask = atom->mask;
+  int nlocal = atom->nlocal;
+  if (igroup == atom->firstgroup) nlocal = atom->nfirst;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (damp_flag && (mask[i] & damp_groupbit)) {
+      f[i][0] -= gamma_t * v[i][0];
+      f[i][1] -= gamma_t * v[i][1];
+      f[i][2] -= gamma_t * v[i][2];
+      torque[i][0] -= gamma_r * omega[i][0];
+      torque[i][1] -= gamma_r * omega[i][1];
+      torque[i][2] -= gamma_r * omega[i][2];
+    }
+    if (flag2d) {
+      v[i][2] = 0.0;
+      f[i][2] = 0.0;
+      omega[i][0] = 0.0;
+      omega[i][1] = 0.0;
+      torque[i][0] = 0.0;
+      torque[i][1] = 0.0;
+    }
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixGear::init_atom(int i)
 {
-  double *s = gstate[i];
+  double *s = state(i);
   const double m = atom->rmass[i];
   const double r = atom->radius[i];
   const double *f = atom->f[i];
@@ -187,7 +277,7 @@ void FixGear::init_atom(int i)
   s[TH] = 2.0 * atan2(q[3], q[0]);
   s[TA] = atom->torque[i][2] * ftm2v / (inertia * m * r * r);
   s[TB] = s[TC] = 0.0;
-  s[FLAG] = (start_mode == START_JERK) ? 1.0 : 2.0;
+  gflag[i] = (start_mode == START_JERK) ? 1 : 2;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -205,8 +295,8 @@ void FixGear::initial_integrate(int /*vflag*/)
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    double *s = gstate[i];
-    if (s[FLAG] == 0.0) init_atom(i);
+    double *s = state(i);
+    if (gflag[i] == 0) init_atom(i);
     Gear::predict(k, x[i][0], v[i][0], s[AX], s[BX], s[CX]);
     Gear::predict(k, x[i][1], v[i][1], s[AY], s[BY], s[CY]);
     Gear::predict(k, s[TH], omega[i][2], s[TA], s[TB], s[TC]);
@@ -234,19 +324,42 @@ void FixGear::final_integrate()
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
   const Gear::Coeffs k = gk;
+  const int damp = damp_flag;
+  const int damp_bit = damp_groupbit;
+  const int twod = flag2d;
+  const double gt = gamma_t, gr = gamma_r;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    double *s = gstate[i];
+    // the drag of fix viscous and viscous/sphere on the predicted velocities, and the
+    // constraint of fix enforce2d, in that order: the same operations those fixes do in
+    // post_force, here after every post_force fix, in this one pass over the atoms
+    if (damp && (mask[i] & damp_bit)) {
+      f[i][0] -= gt * v[i][0];
+      f[i][1] -= gt * v[i][1];
+      f[i][2] -= gt * v[i][2];
+      torque[i][0] -= gr * omega[i][0];
+      torque[i][1] -= gr * omega[i][1];
+      torque[i][2] -= gr * omega[i][2];
+    }
+    if (twod) {
+      v[i][2] = 0.0;
+      f[i][2] = 0.0;
+      omega[i][0] = 0.0;
+      omega[i][1] = 0.0;
+      torque[i][0] = 0.0;
+      torque[i][1] = 0.0;
+    }
+    double *s = state(i);
     const double minv = ftm2v / rmass[i];
     const double ax = f[i][0] * minv;
     const double ay = f[i][1] * minv;
     const double at = torque[i][2] * minv / (inertia * radius[i] * radius[i]);
-    if (s[FLAG] == 1.0) {
+    if (gflag[i] == 1) {
       Gear::start_jerk(k, ax, x[i][0], v[i][0], s[AX], s[BX]);
       Gear::start_jerk(k, ay, x[i][1], v[i][1], s[AY], s[BY]);
       Gear::start_jerk(k, at, s[TH], omega[i][2], s[TA], s[TB]);
-      s[FLAG] = 2.0;
+      gflag[i] = 2;
     }
     Gear::correct(k, ax, x[i][0], v[i][0], s[AX], s[BX], s[CX]);
     Gear::correct(k, ay, x[i][1], v[i][1], s[AY], s[BY], s[CY]);
@@ -282,7 +395,7 @@ void FixGear::check_blowup()
   double local[2] = {0.0, 0.0};    // non-finite count, max runaway ratio
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double sum = x[i][0] + x[i][1] + v[i][0] + v[i][1] + omega[i][2] + gstate[i][TH];
+    const double sum = x[i][0] + x[i][1] + v[i][0] + v[i][1] + omega[i][2] + state(i)[TH];
     if (!std::isfinite(sum)) {
       local[0] += 1.0;
       continue;
@@ -391,8 +504,8 @@ void FixGear::sync_theta_with_quat()
   int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    double *s = gstate[i];
-    if (s[FLAG] == 0.0) continue;
+    double *s = state(i);
+    if (gflag[i] == 0) continue;
     const double h = 0.5 * s[TH];
     const double c = cos(h), sn = sin(h);
     const double *q = quat[i];
@@ -430,33 +543,41 @@ double FixGear::compute_vector(int n)
 
 double FixGear::memory_usage()
 {
-  return (double) atom->nmax * NSTATE * sizeof(double);
+  return (double) atom->nmax * (NVAL * sizeof(double) + sizeof(signed char));
 }
 
 void FixGear::grow_arrays(int nmax)
 {
-  memory->grow(gstate, nmax, NSTATE, "fix_gear:gstate");
+  memory->grow(gstate, (bigint) nmax * NVAL, "fix_gear:gstate");
+  memory->grow(gflag, nmax, "fix_gear:gflag");
 }
 
 void FixGear::copy_arrays(int i, int j, int /*delflag*/)
 {
-  memcpy(gstate[j], gstate[i], NSTATE * sizeof(double));
+  memcpy(state(j), state(i), NVAL * sizeof(double));
+  gflag[j] = gflag[i];
 }
 
 void FixGear::set_arrays(int i)
 {
-  for (int k = 0; k < NSTATE; k++) gstate[i][k] = 0.0;
+  double *s = state(i);
+  for (int k = 0; k < NVAL; k++) s[k] = 0.0;
+  gflag[i] = 0;
 }
 
 int FixGear::pack_exchange(int i, double *buf)
 {
-  for (int k = 0; k < NSTATE; k++) buf[k] = gstate[i][k];
+  const double *s = state(i);
+  for (int k = 0; k < NVAL; k++) buf[k] = s[k];
+  buf[FLAG] = (double) gflag[i];
   return NSTATE;
 }
 
 int FixGear::unpack_exchange(int nlocal, double *buf)
 {
-  for (int k = 0; k < NSTATE; k++) gstate[nlocal][k] = buf[k];
+  double *s = state(nlocal);
+  for (int k = 0; k < NVAL; k++) s[k] = buf[k];
+  gflag[nlocal] = (signed char) buf[FLAG];
   return NSTATE;
 }
 
@@ -464,7 +585,9 @@ int FixGear::pack_restart(int i, double *buf)
 {
   // buf[0] = size, the convention all fixes use for atom->extra
   buf[0] = NSTATE + 1;
-  for (int k = 0; k < NSTATE; k++) buf[k + 1] = gstate[i][k];
+  const double *s = state(i);
+  for (int k = 0; k < NVAL; k++) buf[k + 1] = s[k];
+  buf[FLAG + 1] = (double) gflag[i];
   return NSTATE + 1;
 }
 
@@ -474,7 +597,9 @@ void FixGear::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   m++;
-  for (int k = 0; k < NSTATE; k++) gstate[nlocal][k] = extra[nlocal][m++];
+  double *s = state(nlocal);
+  for (int k = 0; k < NVAL; k++) s[k] = extra[nlocal][m++];
+  gflag[nlocal] = (signed char) extra[nlocal][m];
 }
 
 int FixGear::size_restart(int /*nlocal*/)
