@@ -116,8 +116,9 @@ def tension_result(d, cfg):
     ld = np.genfromtxt(d / "out" / f"{spec}_load_displacement.csv", delimiter=",", names=True)
     meta = json.load(open(d / f"{spec}.json"))
     ip = int(np.argmax(ld["load_nN"]))
-    m = crack_metrics.metrics(crack_metrics.read_cracks(d / "out" / "cracks.final.dump"),
-                              meta["ring_tangent_angle_deg"])
+    cr = crack_metrics.read_cracks(d / "out" / "cracks.final.dump")
+    m = crack_metrics.metrics(cr, meta["ring_tangent_angle_deg"])
+    m.update(crack_metrics.wall_families(cr, d / f"{spec}.data", meta["ring_tangent_angle_deg"]))
     return dict(ld=ld, peak_nN=float(ld["load_nN"][ip]), peak_MPa=float(ld["stress_MPa"][ip]),
                 disp_peak_um=float(ld["disp_um"][ip]), final_ratio=float(ld["load_nN"][-1] / ld["load_nN"][ip]),
                 **m)
@@ -247,6 +248,15 @@ def main():
         rs = list(results[c].values())
         agg[c] = {k: np.nanmean([r.get(k, np.nan) for r in rs]) for k in F}
         L.append(f"| {c.upper()} | " + " | ".join(fmt([r.get(k, np.nan) for r in rs], f) for k, f in F.items()) + " |")
+    L += ["", "Broken walls by wall family and mechanism, summed over the seeds (t walls: the h walls",
+          "along the ring tangent T; r walls: the l walls, 12° from R). Peeling is the mechanism",
+          "the paper finds for tension along T; it acts mostly on t walls pulled along their axis.", "",
+          "| config | t walls: ruptures | t walls: peels | r walls: ruptures | r walls: peels |",
+          "|---|---|---|---|---|"]
+    for c in CFGS:
+        rs = list(results[c].values())
+        L.append(f"| {c.upper()} | " + " | ".join(
+            str(sum(r.get(k, 0) for r in rs)) for k in ("t_rupture", "t_peel", "r_rupture", "r_peel")) + " |")
     L += [""]
     for c in CFGS:
         rs = list(results[c].values())

@@ -18,6 +18,11 @@ doc/fix_beam_break.rst) and prints a JSON dict:
   polyline through the mean transverse position of the midpoints in bins of one
   cell size along the principal axis (1 = straight);
 * extent_um: end-to-end length of the main crack along its principal axis.
+
+wall_families(cracks, data_file, ring_angle) counts the broken walls by family and
+mechanism: "t" walls lie within 45 deg of the ring tangent (woodspec's h walls, along T),
+"r" walls are the others (the l walls, 12 deg from R); wall directions from the
+reference positions in the LAMMPS data file.
 """
 import json
 import sys
@@ -84,6 +89,36 @@ def metrics(cr, ring_angle=None, link_um=45.0, bin_um=30.0):
     chord = np.hypot(*(pts[-1] - pts[0])) if len(pts) > 1 else 0.0
     out["tortuosity"] = float(path / chord) if chord > 0 else float("nan")
     out["extent_um"] = float(s.max() - s.min())
+    return out
+
+
+def data_positions(path):
+    """{atom ID: (x, y)} from the Atoms section of a LAMMPS data file (bpm/sphere:
+    id mol type diameter density x y z)."""
+    lines = Path(path).read_text().splitlines()
+    k = next(n for n, l in enumerate(lines) if l.split()[:1] == ["Atoms"])
+    pos = {}
+    for l in lines[k + 2:]:
+        if not l.strip():
+            break
+        p = l.split()
+        pos[int(p[0])] = (float(p[5]), float(p[6]))
+    return pos
+
+
+def wall_families(cr, data_file, ring_angle):
+    """{"t_rupture", "t_peel", "r_rupture", "r_peel"}: broken walls by family and mechanism."""
+    out = {f"{f}_{m}": 0 for f in "tr" for m in ("rupture", "peel")}
+    if len(cr) == 0:
+        return out
+    pos = data_positions(data_file)
+    d = np.array([np.subtract(pos[int(b)], pos[int(a)]) for a, b in zip(cr[:, 2], cr[:, 3])])
+    ang = (np.degrees(np.arctan2(d[:, 1], d[:, 0])) - ring_angle) % 180.0
+    along_t = np.minimum(ang, 180.0 - ang) < 45.0
+    mech = cr[:, 4].astype(int)
+    for fam, sel in (("t", along_t), ("r", ~along_t)):
+        out[f"{fam}_rupture"] = int(((mech == 1) & sel).sum())
+        out[f"{fam}_peel"] = int(((mech == 2) & sel).sum())
     return out
 
 

@@ -155,6 +155,20 @@ def test_tension_files_mdanalysis(cfg, tension_runs):
     assert cr.shape[1] == 14
     assert len(cr) >= ld["ruptures"][-1] + ld["peels"][-1]
     assert set(np.unique(cr[:, 4])) <= {1.0, 2.0}
+    # wall families of the broken walls: every broken wall counted once, by mechanism;
+    # applied to all walls of the data file the families are the tool's h and l walls
+    fam = crack_metrics.wall_families(cr, d / f"{spec}.data", meta["ring_tangent_angle_deg"])
+    assert fam["t_rupture"] + fam["r_rupture"] == int((cr[:, 4] == 1).sum())
+    assert fam["t_peel"] + fam["r_peel"] == int((cr[:, 4] == 2).sum())
+    lines = (d / f"{spec}.data").read_text().splitlines()
+    k = lines.index(next(l for l in lines if l.split()[:1] == ["Bonds"]))
+    allb = np.array([l.split() for l in lines[k + 2:k + 2 + meta["counts"]["bonds"]]], dtype=float)
+    walls = allb[(allb[:, 2] <= meta["counts"]["nodes"]) & (allb[:, 3] <= meta["counts"]["nodes"])]
+    fake = np.zeros((len(walls), 14))
+    fake[:, 2:4], fake[:, 4] = walls[:, 2:4], 1.0
+    allf = crack_metrics.wall_families(fake, d / f"{spec}.data", meta["ring_tangent_angle_deg"])
+    assert allf["t_rupture"] == meta["counts"]["walls_h"]
+    assert allf["r_rupture"] == meta["counts"]["walls_l"]
     # beams dumps (dump local of the intact walls; ties are not in the lattice group):
     # all walls at step 0, fewer afterwards, valid atom IDs
     for dump in sorted((d / "out").glob("beams.*.dump")):
