@@ -52,7 +52,7 @@ def main():
     deck2 = C.scene_deck(d2, j2, S, thermo=S, **nodump)
     alt = C.alternate({"np1_N": lambda: C.run_lmp(deck1, "mpi_np1_N", 1),
                        "np2_N": lambda: C.run_lmp(deck1, "mpi_np2_N", 2),
-                       "np2_2N": lambda: C.run_lmp(deck2, "mpi_np2_2N", 2)}, a.repeat)
+                       "np2_2N": lambda: C.run_lmp(deck2, "mpi_np2_2N", 2)}, a.repeat, quiet=True)
     t1, t2, t2w = (alt[k]["best"]["loop_s"] for k in ("np1_N", "np2_N", "np2_2N"))
     strong = t1 / (2 * t2)
     weak = t1 / t2w
@@ -80,7 +80,7 @@ def main():
                 "np1_single": lambda: C.run_lmp(decks["none_single"], "mpi_rt_np1_single", 1)}
     for k in decks:
         variants[f"np2_{k}"] = (lambda k=k: C.run_lmp(decks[k], f"mpi_rt_np2_{k}", 2))
-    alt = C.alternate(variants, a.repeat)
+    alt = C.alternate(variants, a.repeat, quiet=True)
     best = {k: alt[k]["best"] for k in alt}
     t_none = best["np2_none"]["loop_s"]
     ref1 = {k: best["np1_single" if k.endswith("_single") else "np1"]["loop_s"] for k in best}

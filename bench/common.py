@@ -9,7 +9,8 @@
   'Loop time', the 'MPI task timing breakdown', the memory line, neighbor-list info
   and the max RSS
 - alternate(): run several variants A/B/C/A/B/C ... and keep best and median
-  (the machine is shared and noisy: only ratios measured side by side are results)
+  (the machine is shared and noisy: only ratios measured side by side are results);
+  quiet=True waits before each run until no other process uses more than 1/4 core
 """
 import json
 import math
@@ -311,16 +312,47 @@ def run_lmp(deck, name, np_=1, rss=True, timeout=1800, workdir=None, keep_out=Fa
     return r
 
 
-def alternate(variants, repeat, label=""):
+def cpu_busy(interval=1.0):
+    """Cores busy (0..ncpu) over `interval` seconds, from /proc/stat (None if unknown)."""
+    def snap():
+        f = open("/proc/stat").readline().split()[1:]
+        v = [int(x) for x in f]
+        return sum(v), v[3] + (v[4] if len(v) > 4 else 0)
+    try:
+        t0, i0 = snap()
+        time.sleep(interval)
+        t1, i1 = snap()
+        return (os.cpu_count() or 1) * (1.0 - (i1 - i0) / max(t1 - t0, 1))
+    except (OSError, ValueError):
+        return None
+
+
+def wait_quiet(max_busy=0.25, max_wait=None):
+    """Wait (at most max_wait s, env WOODBEAM_BENCH_WAIT, default 120) until the other
+    processes of this shared machine use less than max_busy cores; return the busy value
+    measured last. np 2 runs need both cores: anything else running spoils them."""
+    max_wait = float(os.environ.get("WOODBEAM_BENCH_WAIT", 120) if max_wait is None else max_wait)
+    t0 = time.time()
+    while True:
+        b = cpu_busy()
+        if b is None or b <= max_busy or time.time() - t0 > max_wait:
+            return b
+        time.sleep(2.0)
+
+
+def alternate(variants, repeat, label="", quiet=False):
     """variants: dict name -> callable() returning a parsed run. Runs them round-robin
     (A B C A B C ...) `repeat` times. Returns dict name -> {'runs': [...], 'best': run
     with the smallest loop time, 'median_loop_s': ...}."""
     out = {k: {"runs": []} for k in variants}
     for i in range(repeat):
         for k, f in variants.items():
+            busy = wait_quiet() if quiet else None
             r = f()
+            r["busy_before"] = busy
             out[k]["runs"].append(r)
-            log(f"  {label}{k} #{i + 1}: loop {r['loop_s']:.3f} s, {r['steps']} steps, {r['atoms']} atoms, np {r['np']}")
+            log(f"  {label}{k} #{i + 1}: loop {r['loop_s']:.3f} s, {r['steps']} steps, {r['atoms']} atoms, np {r['np']}"
+                + (f" (other load before: {busy:.2f} cores)" if busy is not None else ""))
     for k in out:
         runs = out[k]["runs"]
         out[k]["best"] = min(runs, key=lambda r: r["loop_s"])
