@@ -22,6 +22,7 @@ log(N). Memory: LAMMPS' 'Per MPI rank memory allocation' and the max RSS of
 /usr/bin/time -v; per node = slope between the smallest and largest size.
 
     /usr/bin/python3 bench/bench_scaling.py [--sizes 1e3 1e4 1e5 1e6] [--repeat 3] [--quick]
+                                            [--dump-breakdown] [--no-separate]
 """
 import argparse
 import sys
@@ -41,6 +42,9 @@ def main():
     ap.add_argument("--min-steps", type=int, default=100)
     ap.add_argument("--max-steps", type=int, default=20000)
     ap.add_argument("--quick", action="store_true", help="1e3..1e5 nodes, 3e6 node-steps, 1 repeat")
+    ap.add_argument("--dump-breakdown", action="store_true",
+                    help="also measure, at the largest size, the max RSS with only the node dump, only "
+                         "the beam dump, and all dumps with buffer yes (LAMMPS' default)")
     ap.add_argument("--no-separate", action="store_true",
                     help="do not run the former scene (fix viscous + viscous/sphere + enforce2d)")
     a = ap.parse_args()
@@ -71,7 +75,7 @@ def main():
         variants[f"{n}"] = make(n)
         if not a.no_separate:
             variants[f"{n}_sep"] = make(n, fused=False)
-    alt = C.alternate(variants, a.repeat, label="N~")
+    alt = C.alternate(variants, a.repeat, label="N~", quiet=True)
 
     rows = []
     for n in specs:
@@ -128,9 +132,21 @@ def main():
     nodump = C.run_lmp(C.scene_deck(dataL, jsL, 10, thermo=10, dump_every=0), f"scaling_{nL}_nodump")
     nodump_rss = nodump.get("max_rss_mb")
     C.log(f"N={int(Ns[i1])} without dumps: max RSS {nodump_rss:.0f} MB, LAMMPS {nodump['mem_mb'][2]} MB")
+    # what each dump adds (10 steps, dumps at steps 0, 5, 10), and buffer yes (LAMMPS' default)
+    breakdown = {}
+    if a.dump_breakdown:
+        for k, kw in {"nodes_only": dict(beam_dump=False, crack_dump=False),
+                      "beams_only": dict(node_dump=False, crack_dump=False),
+                      "all_buffer_yes": dict(dump_buffer_no=False)}.items():
+            r = C.run_lmp(C.scene_deck(dataL, jsL, 10, thermo=5, dump_every=5, **kw), f"scaling_{nL}_{k}")
+            breakdown[k] = dict(max_rss_mb=r.get("max_rss_mb"), mem_mb=r.get("mem_mb"),
+                                over_nodump_mb=r.get("max_rss_mb") - nodump_rss)
+            C.log(f"N={int(Ns[i1])} {k}: max RSS {r.get('max_rss_mb'):.0f} MB (+{breakdown[k]['over_nodump_mb']:.0f} "
+                  f"over no dumps), LAMMPS {r['mem_mb'][2]} MB")
     res = dict(machine=C.machine_info(), args=vars(a),
                largest_nodump=dict(max_rss_mb=nodump_rss, mem_mb=nodump.get("mem_mb"),
                                    rss_bytes_per_node=nodump_rss * 1024 * 1024 / Ns[i1]),
+               largest_dump_breakdown=breakdown,
                scene="periodic block, vibrating from velocity create 1 K (no breaks), gear + beam/break "
                      "every step, damping and 2d constraint by fix gear damp ... enforce2d (former "
                      "scene: fix viscous + viscous/sphere + enforce2d, side by side); output amortised to thermo 1000 "

@@ -15,8 +15,14 @@ run round-robin, best of --repeat:
     is the honest cost).
 (c) per-beam output: dump local of compute bond/local (+ property/local) every 100 /
     every 10000 / no dump.
+(d) passes over the atoms: the drag and the 2d constraint inside fix gear (`damp 50 50
+    lattice enforce2d`, the scene) against fix viscous + viscous/sphere + enforce2d
+    (identical results), on a block of --d-nodes (default 1e6: where every pass streams
+    from memory) for --d-steps, waiting for free cores before each run; Loop and
+    Modify ratios and the saving per node-step.
 
     /usr/bin/python3 bench/bench_skip.py [--nodes 2e4] [--steps 2000] [--repeat 3] [--quick]
+                                         [--parts a b c d] [--d-nodes 1e6] [--d-steps 150]
 """
 import argparse
 import sys
@@ -32,12 +38,16 @@ def main():
     ap.add_argument("--steps", type=int, default=2000)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--quick", action="store_true", help="5e3 nodes, 500 steps, 1 repeat")
-    ap.add_argument("--parts", nargs="+", choices=["a", "b", "c"], default=["a", "b", "c"],
+    ap.add_argument("--d-nodes", type=float, default=1e6)
+    ap.add_argument("--d-steps", type=int, default=150)
+    ap.add_argument("--d-repeat", type=int, default=4)
+    ap.add_argument("--parts", nargs="+", choices=["a", "b", "c", "d"], default=["a", "b", "c", "d"],
                     help="run only these parts (the others are kept from the previous JSON)")
     a = ap.parse_args()
     if a.quick:
         C.use_quick_results()
         a.nodes, a.steps, a.repeat = 5e3, 500, 1
+        a.d_nodes, a.d_steps, a.d_repeat = 1e4, 200, 1
     data, js = C.block(a.nodes)
     N, NB = js["counts"]["atoms"], js["counts"]["bonds"]
     S = a.steps
@@ -58,9 +68,13 @@ def main():
         part_b(a, v, res, NB, S)
     if "c" in a.parts:
         part_c(a, v, res, NB, S)
+    if "d" in a.parts:
+        part_d(a, res)
     old = C.RESULTS / "bench_skip.json"
-    if set(a.parts) != {"a", "b", "c"} and old.exists():    # keep the parts not run now
+    if set(a.parts) != {"a", "b", "c", "d"} and old.exists():    # keep the parts not run now
         prev = C.json.loads(old.read_text())
+        if "d_passes" not in res and "d_passes" in prev:
+            res["d_passes"] = prev["d_passes"]
         for k in ("a_pair_list", "b_break_check", "c_beam_dump"):
             if k not in res and k in prev and prev.get("nodes") == N and prev.get("steps") == S:
                 res[k] = prev[k]
@@ -145,6 +159,30 @@ def part_c(a, v, res, NB, S):
     C.log(f"RATIOS skip(c): Loop beam-dump every 100 / none = {rc['loop_ratio_100_over_none']:.3f}, "
           f"every 10000 / none = {rc['loop_ratio_10000_over_none']:.3f}; "
           f"{rc['ns_per_beam_per_dump']:.0f} ns per beam per dump")
+
+
+def part_d(a, res):
+    # (d) one pass (fix gear damp ... enforce2d) against three more fixes
+    data, js = C.block(a.d_nodes)
+    N, S = js["counts"]["atoms"], a.d_steps
+    C.log(f"(d) damping inside fix gear vs fix viscous + viscous/sphere + enforce2d: {N} nodes, {S} steps")
+    decks = {k: C.scene_deck(data, js, S, thermo=S, dump_every=0, damp_in_gear=(k == "fused"))
+             for k in ("fused", "separate")}
+    alt = C.alternate({k: (lambda k=k: C.run_lmp(decks[k], f"skip_d_{k}", rss=False)) for k in decks},
+                      a.d_repeat, quiet=True)
+    f, s = alt["fused"]["best"], alt["separate"]["best"]
+    mod = {k: C.sec(alt[k]["best"], "Modify") for k in alt}
+    res["d_passes"] = dict(
+        runs=C.strip_runs(alt), nodes=N, steps=S,
+        loop_ratio_separate_over_fused=s["loop_s"] / f["loop_s"],
+        median_loop_ratio=alt["separate"]["median_loop_s"] / alt["fused"]["median_loop_s"],
+        modify_s=mod, modify_ratio_separate_over_fused=mod["separate"] / mod["fused"],
+        saving_ns_per_node_step=(s["loop_s"] - f["loop_s"]) / (N * S) * 1e9,
+        modify_saving_ns_per_node_step=(mod["separate"] - mod["fused"]) / (N * S) * 1e9)
+    rd = res["d_passes"]
+    C.log(f"RATIOS skip(d): Loop separate/fused = {rd['loop_ratio_separate_over_fused']:.3f} (medians "
+          f"{rd['median_loop_ratio']:.3f}), Modify separate/fused = {rd['modify_ratio_separate_over_fused']:.3f}; "
+          f"saving {rd['saving_ns_per_node_step']:.1f} ns/node-step (Modify {rd['modify_saving_ns_per_node_step']:.1f})")
 
 
 def plot(res, N, S):
