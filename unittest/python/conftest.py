@@ -63,6 +63,9 @@ class LmpResult:
                 blocks.append(cur)
                 continue
             if cur is not None:
+                # under mpirun a WARNING of another rank can land inside the block
+                if line.startswith("WARNING"):
+                    continue
                 parts = line.split()
                 if len(parts) == len(cols):
                     try:
