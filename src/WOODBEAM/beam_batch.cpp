@@ -29,11 +29,10 @@ void BeamBatch::add(int ia, int ja, const BeamReference &ref, const BeamStiffnes
   ka.push_back(k.ka);
   kb.push_back(k.kb);
   kc.push_back(k.kc);
-  // r = conj(z_0) e0
-  ric.push_back(ref.ci0 * ref.c0 + ref.si0 * ref.s0);
-  ris.push_back(ref.ci0 * ref.s0 - ref.si0 * ref.c0);
-  rjc.push_back(ref.cj0 * ref.c0 + ref.sj0 * ref.s0);
-  rjs.push_back(ref.cj0 * ref.s0 - ref.sj0 * ref.c0);
+  ric.push_back(ref.ric);
+  ris.push_back(ref.ris);
+  rjc.push_back(ref.rjc);
+  rjs.push_back(ref.rjs);
 }
 
 void BeamBatchOut::resize(int n)

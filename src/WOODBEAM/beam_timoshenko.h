@@ -67,12 +67,14 @@ inline BeamStiffness beam_stiffness(double E, double G, double w, double depth, 
   return beam_stiffness(beam_section(E, G, w, depth), L);
 }
 
-// Reference state of one beam, stored per bond (i = lower atom ID).
+// Reference state of one beam, stored per bond (i = lower atom ID): the length and, for
+// each end, the unit complex number r = conj(z_0) e0 (conjugate reference rotation of the
+// node times the reference chord direction), so that the end rotation relative to the
+// chord is arg(z r conj(e)), z = exp(i theta) of the node now, e = the chord now.
 struct BeamReference {
   double L;            // reference length
-  double c0, s0;       // reference chord direction (unit)
-  double ci0, si0;     // cos/sin of node i's reference rotation
-  double cj0, sj0;     // cos/sin of node j's reference rotation
+  double ric, ris;     // r of node i
+  double rjc, rjs;     // r of node j
 };
 
 // Deformation measures and local internal forces of one beam.
@@ -136,14 +138,11 @@ inline BeamState beam_state(const BeamStiffness &k, const BeamReference &ref, do
   const double linv = 1.0 / b.l;
   b.ex = dx * linv;
   b.ey = dy * linv;
-  // exp(-i psi) = conj(e) * e0
-  const double cp = b.ex * ref.c0 + b.ey * ref.s0;
-  const double sp = b.ex * ref.s0 - b.ey * ref.c0;
-  // exp(i (theta_i - theta_i0 - psi))
-  const double ai = ci * ref.ci0 + si * ref.si0, bi = si * ref.ci0 - ci * ref.si0;
-  const double aj = cj * ref.cj0 + sj * ref.sj0, bj = sj * ref.cj0 - cj * ref.sj0;
-  b.phi_i = small_angle(ai * cp - bi * sp, bi * cp + ai * sp);
-  b.phi_j = small_angle(aj * cp - bj * sp, bj * cp + aj * sp);
+  // exp(i (theta_i - theta_i0 - psi)) = z_i conj(z_i0) e0 conj(e) = (z_i r_i) conj(e)
+  const double wic = ci * ref.ric - si * ref.ris, wis = ci * ref.ris + si * ref.ric;
+  const double wjc = cj * ref.rjc - sj * ref.rjs, wjs = cj * ref.rjs + sj * ref.rjc;
+  b.phi_i = small_angle(wic * b.ex + wis * b.ey, wis * b.ex - wic * b.ey);
+  b.phi_j = small_angle(wjc * b.ex + wjs * b.ey, wjs * b.ex - wjc * b.ey);
   const double u = b.l - ref.L;
   b.strain = u / ref.L;
   b.N = k.ka * u;
@@ -172,12 +171,11 @@ inline BeamReference beam_reference(double dx, double dy, double ci, double si, 
 {
   BeamReference r;
   r.L = std::sqrt(dx * dx + dy * dy);
-  r.c0 = dx / r.L;
-  r.s0 = dy / r.L;
-  r.ci0 = ci;
-  r.si0 = si;
-  r.cj0 = cj;
-  r.sj0 = sj;
+  const double c0 = dx / r.L, s0 = dy / r.L;
+  r.ric = ci * c0 + si * s0;    // conj(ci + i si) (c0 + i s0)
+  r.ris = ci * s0 - si * c0;
+  r.rjc = cj * c0 + sj * s0;
+  r.rjs = cj * s0 - sj * c0;
   return r;
 }
 

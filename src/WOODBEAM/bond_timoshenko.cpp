@@ -182,7 +182,7 @@ void BondTimoshenko::store_data()
         error->one(FLERR, "Bond style timoshenko: zero-length beam between atoms {} and {}", tag[a],
                    tag[b]);
       const BeamReference r = beam_reference(dx, dy, ca, sa, cb, sb);
-      const double h[NHISTORY] = {r.L, r.c0, r.s0, r.ci0, r.si0, r.cj0, r.sj0, 0.0};
+      const double h[NHISTORY] = {r.L, r.ric, r.ris, r.rjc, r.rjs};
       for (int k = 0; k < NHISTORY; k++) fix_bond_history->update_atom_value(i, m, k, h[k]);
     }
   }
@@ -192,7 +192,7 @@ void BondTimoshenko::store_data()
 BeamReference BondTimoshenko::reference(int n) const
 {
   const double *h = fix_bond_history->bondstore[n];
-  return BeamReference{h[H_L], h[H_C0], h[H_S0], h[H_CI0], h[H_SI0], h[H_CJ0], h[H_SJ0]};
+  return BeamReference{std::fabs(h[H_L]), h[H_RIC], h[H_RIS], h[H_RJC], h[H_RJS]};
 }
 
 /* ---------------------------------------------------------------------- */
@@ -320,12 +320,12 @@ void BondTimoshenko::build_batch()
     if (tag[i2] < tag[i1]) std::swap(i1, i2);
     const int type = bondlist[n][2];
     const double *hist = bondstore[n];
-    if (type > 0 && hist[H_BROKEN] != 0.0) break_bond(n);    // broken before a restart
+    if (type > 0 && hist[H_L] < 0.0) break_bond(n);    // broken before a restart
     if (bondlist[n][2] <= 0) {
-      batch.add(i1, i2, BeamReference{1.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0}, BeamStiffness{0.0, 0.0, 0.0, 0.0});
+      batch.add(i1, i2, BeamReference{1.0, 1.0, 0.0, 1.0, 0.0}, BeamStiffness{0.0, 0.0, 0.0, 0.0});
       continue;
     }
-    if (hist[H_L] <= 0.0)
+    if (hist[H_L] == 0.0)
       error->one(FLERR, "Bond style timoshenko: beam {}-{} has no reference state", tag[i1], tag[i2]);
     batch.add(i1, i2, reference(n), beam_stiffness(section[type], hist[H_L]));
   }
@@ -344,7 +344,8 @@ void BondTimoshenko::break_bond(int n)
   const int i1 = bondlist[n][0], i2 = bondlist[n][1];
   bondlist[n][2] = 0;
   if (n < batch.size()) batch.zero_stiffness(n);
-  fix_bond_history->bondstore[n][H_BROKEN] = 1.0;
+  double *hist = fix_bond_history->bondstore[n];
+  hist[H_L] = -std::fabs(hist[H_L]);
   const int nlocal = atom->nlocal;
   tagint *tag = atom->tag;
   const int ends[2][2] = {{i1, i2}, {i2, i1}};
@@ -354,7 +355,7 @@ void BondTimoshenko::break_bond(int n)
     for (int m = 0; m < atom->num_bond[i]; m++)
       if (atom->bond_atom[i][m] == tag[j] && atom->bond_type[i][m] > 0) {
         atom->bond_type[i][m] = -atom->bond_type[i][m];
-        fix_bond_history->update_atom_value(i, m, H_BROKEN, 1.0);
+        fix_bond_history->update_atom_value(i, m, H_L, -std::fabs(fix_bond_history->get_atom_value(i, m, H_L)));
         break;
       }
   }
@@ -387,8 +388,8 @@ double BondTimoshenko::single(int type, double /*rsq*/, int i, int j, double &ff
   if (atom->tag[j] < atom->tag[i]) std::swap(i, j);
   double h[NHISTORY];
   for (int k = 0; k < NHISTORY; k++) h[k] = fix_bond_history->get_atom_value(owner, m, k);
-  if (h[H_L] <= 0.0) return 0.0;    // reference not stored yet (before the first run)
-  const BeamReference ref{h[H_L], h[H_C0], h[H_S0], h[H_CI0], h[H_SI0], h[H_CJ0], h[H_SJ0]};
+  if (h[H_L] <= 0.0) return 0.0;    // reference not stored yet (before the first run), or broken
+  const BeamReference ref{h[H_L], h[H_RIC], h[H_RIS], h[H_RJC], h[H_RJS]};
   const BeamStiffness k = beam_stiffness(E[type], G[type], w[type], depth[type], ref.L);
   double **x = atom->x;
   double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = 0.0;
@@ -425,7 +426,7 @@ double BondTimoshenko::equilibrium_distance(int /*i*/)
         int j = atom->map(atom->bond_atom[i][m]);
         double r;
         if (fix_bond_history && fix_bond_history->stored_flag) {
-          r = fix_bond_history->get_atom_value(i, m, H_L);
+          r = std::fabs(fix_bond_history->get_atom_value(i, m, H_L));
         } else {
           if (j < 0) continue;
           double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = 0.0;
@@ -460,7 +461,7 @@ double BondTimoshenko::omega_max_sq(double inertia_factor)
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     const int i = bondlist[n][0], j = bondlist[n][1];
-    double L = stored ? bondstore[n][H_L] : 0.0;
+    double L = stored ? std::fabs(bondstore[n][H_L]) : 0.0;
     if (L <= 0.0) L = sqrt(pow(x[i][0] - x[j][0], 2) + pow(x[i][1] - x[j][1], 2));
     const BeamStiffness k = stiffness(type, L);
     const double Ii = inertia_factor * rmass[i] * radius[i] * radius[i];

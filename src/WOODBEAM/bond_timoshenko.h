@@ -24,10 +24,11 @@ namespace LAMMPS_NS {
 
 class BondTimoshenko : public Bond {
  public:
-  // per-bond history layout in fix BOND_HISTORY (atom i = lower tag)
-  // H_BROKEN: restart files store turned-off bonds with positive type, so the
-  // broken state is kept in the history too and re-applied after a restart
-  enum { H_L, H_C0, H_S0, H_CI0, H_SI0, H_CJ0, H_SJ0, H_BROKEN, NHISTORY };
+  // per-bond history layout in fix BOND_HISTORY (atom i = lower tag): reference length
+  // and the end constants r of BeamReference. H_L < 0 marks a broken beam (|H_L| is its
+  // length): restart files store turned-off bonds with positive type, so the broken state
+  // is kept in the history and re-applied after a restart. H_L = 0: not stored yet.
+  enum { H_L, H_RIC, H_RIS, H_RJC, H_RJS, NHISTORY };
 
   BondTimoshenko(class LAMMPS *);
   ~BondTimoshenko() override;
