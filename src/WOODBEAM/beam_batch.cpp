@@ -17,7 +17,7 @@ namespace WoodBeam {
 void BeamBatch::clear()
 {
   for (auto *v : {&i, &j}) v->clear();
-  for (auto *v : {&L, &invL, &ka, &kb, &kc, &ric, &ris, &rjc, &rjs}) v->clear();
+  for (auto *v : {&L, &ka, &kb, &kc, &ric, &ris, &rjc, &rjs}) v->clear();
 }
 
 void BeamBatch::add(int ia, int ja, const BeamReference &ref, const BeamStiffness &k)
@@ -25,7 +25,6 @@ void BeamBatch::add(int ia, int ja, const BeamReference &ref, const BeamStiffnes
   i.push_back(ia);
   j.push_back(ja);
   L.push_back(ref.L);
-  invL.push_back(1.0 / ref.L);
   ka.push_back(k.ka);
   kb.push_back(k.kb);
   kc.push_back(k.kc);
@@ -45,13 +44,13 @@ namespace {
 
 // Gathered inputs and results of one beam (small structs: scalarised when inlined)
 struct In {
-  double dx, dy, zic, zis, zin, zjc, zjs, zjn, ric, ris, rjc, rjs, L, invL, ka, kb, kc;
+  double dx, dy, zic, zis, zin, zjc, zjs, zjn, ric, ris, rjc, rjs, L, ka, kb, kc;
 };
 struct Res {
   double fx, fy, ti, tj, e, flag;
 };
 struct Thr {
-  double inv_eps, inv_rot, peel;
+  double inv_eps, inv_rot, peel_coef;
 };
 
 // One beam: kinematics and loads. EXACT: angles by atan2 (any rotation), else by the
@@ -93,11 +92,11 @@ inline __attribute__((always_inline)) Res beam_one(const In &b, const Thr &th, d
   r.tj = -Mj;
   r.e = 0.5 * (b.ka * u * u + b.kb * (phi_i * phi_i + phi_j * phi_j)) + b.kc * phi_i * phi_j;
   if (CHECK) {
-    const double rm = rupture_measure_inv(u * b.invL, phi_i, phi_j, th.inv_eps, th.inv_rot);
+    const double rm = rupture_measure_inv(u / b.L, phi_i, phi_j, th.inv_eps, th.inv_rot);
     double hit = rm >= 1.0 ? 2.0 : 0.0;
-    if (PEEL) {
+    if (PEEL) {    // peel force >= peel_coef eps_d
       const double dt = dx * tx + dy * ty, ft = r.fx * tx + r.fy * ty;
-      hit = ((dt < 0.0 ? -ft : ft) >= th.peel) ? 2.0 : hit;
+      hit = ((dt < 0.0 ? -ft : ft) * th.inv_eps >= th.peel_coef) ? 2.0 : hit;
     }
     r.flag += hit;
   }
@@ -106,7 +105,7 @@ inline __attribute__((always_inline)) Res beam_one(const In &b, const Thr &th, d
 
 struct Ptrs {
   const int *i, *j;
-  const double *L, *invL, *ka, *kb, *kc, *ric, *ris, *rjc, *rjs, *x, *q;
+  const double *L, *ka, *kb, *kc, *ric, *ris, *rjc, *rjs, *x, *q;
   double *fx, *fy, *ti, *tj, *e, *flag;
 };
 
@@ -117,7 +116,7 @@ inline __attribute__((always_inline)) In gather(const Ptrs &p, int n)
   node_rotation(p.q + 4 * i, zi);
   node_rotation(p.q + 4 * j, zj);
   return In{p.x[3 * j] - p.x[3 * i], p.x[3 * j + 1] - p.x[3 * i + 1], zi[0], zi[1], zi[2],
-            zj[0], zj[1], zj[2], p.ric[n], p.ris[n], p.rjc[n], p.rjs[n], p.L[n], p.invL[n],
+            zj[0], zj[1], zj[2], p.ric[n], p.ris[n], p.rjc[n], p.rjs[n], p.L[n],
             p.ka[n], p.kb[n], p.kc[n]};
 }
 
@@ -127,11 +126,12 @@ inline __attribute__((always_inline)) void batch_loop(const Ptrs &p, const BeamB
   // plain restrict locals: GCC does not vectorise through the struct
   const int *__restrict I = p.i, *__restrict J = p.j;
   const double *__restrict X = p.x, *__restrict Q = p.q;
-  const double *__restrict L = p.L, *__restrict IL = p.invL, *__restrict KA = p.ka,
+  const double *__restrict L = p.L, *__restrict KA = p.ka,
                *__restrict KB = p.kb, *__restrict KC = p.kc;
   const double *__restrict RIC = p.ric, *__restrict RIS = p.ris, *__restrict RJC = p.rjc,
                *__restrict RJS = p.rjs;
-  const double *__restrict IE = c.inv_eps, *__restrict IR = c.inv_rot, *__restrict PL = c.peel;
+  const double *__restrict IE = c.inv_eps;
+  const double inv_p2 = c.inv_p2, peel_coef = c.peel_coef;
   double *__restrict FX = p.fx, *__restrict FY = p.fy, *__restrict TI = p.ti, *__restrict TJ = p.tj,
          *__restrict E = p.e, *__restrict FL = p.flag;
   const double tx = c.tx, ty = c.ty;
@@ -142,8 +142,9 @@ inline __attribute__((always_inline)) void batch_loop(const Ptrs &p, const BeamB
     const In b{X[3 * j] - X[3 * i], X[3 * j + 1] - X[3 * i + 1],
                qi0 * qi0 - qi3 * qi3, 2.0 * qi0 * qi3, qi0 * qi0 + qi3 * qi3,
                qj0 * qj0 - qj3 * qj3, 2.0 * qj0 * qj3, qj0 * qj0 + qj3 * qj3,
-               RIC[n], RIS[n], RJC[n], RJS[n], L[n], IL[n], KA[n], KB[n], KC[n]};
-    const Thr th{CHECK ? IE[n] : 0.0, CHECK ? IR[n] : 0.0, PEEL ? PL[n] : 0.0};
+               RIC[n], RIS[n], RJC[n], RJS[n], L[n], KA[n], KB[n], KC[n]};
+    const double ie = CHECK ? IE[n] : 0.0;
+    const Thr th{ie, ie * inv_p2, peel_coef};
     const Res r = beam_one<false, CHECK, PEEL>(b, th, tx, ty);
     FX[n] = r.fx;
     FY[n] = r.fy;
@@ -178,7 +179,8 @@ void loop_dispatch(const Ptrs &p, const BeamBatchCheck &c, int nb, int mode)
 double exact_one(const Ptrs &p, const BeamBatchCheck &c, int n, int mode)
 {
   const In b = gather(p, n);
-  const Thr th{c.inv_eps ? c.inv_eps[n] : 0.0, c.inv_rot ? c.inv_rot[n] : 0.0, c.peel ? c.peel[n] : 0.0};
+  const double ie = c.inv_eps ? c.inv_eps[n] : 0.0;
+  const Thr th{ie, ie * c.inv_p2, c.peel_coef};
   Res r;
   if (!(mode & 2)) r = beam_one<true, false, false>(b, th, c.tx, c.ty);
   else if (!(mode & 4)) r = beam_one<true, true, false>(b, th, c.tx, c.ty);
@@ -204,7 +206,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
   if (nb <= 0) return;
   // pointers shifted so that index first of the batch is index 0 of the outputs
   const Ptrs p{b.i.data() + first,   b.j.data() + first,   b.L.data() + first,
-               b.invL.data() + first, b.ka.data() + first,  b.kb.data() + first,
+               b.ka.data() + first,  b.kb.data() + first,
                b.kc.data() + first,  b.ric.data() + first, b.ris.data() + first,
                b.rjc.data() + first, b.rjs.data() + first, x,
                q,                    out.fx.data(),        out.fy.data(),
@@ -213,8 +215,6 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
   BeamBatchCheck c = check ? *check : BeamBatchCheck{};
   if (check) {
     c.inv_eps += first;
-    c.inv_rot += first;
-    if (c.peel) c.peel += first;
   }
   const int mode = (energy ? 1 : 0) | (check ? 2 : 0) | (check && check->peel ? 4 : 0);
   loop_dispatch(p, c, nb, mode);

@@ -32,7 +32,7 @@ namespace WoodBeam {
 // Beams in structure-of-arrays form. i = the end with the lower atom ID.
 struct BeamBatch {
   std::vector<int> i, j;                  // local atom indices
-  std::vector<double> L, invL;            // reference length and its inverse
+  std::vector<double> L;                  // reference length
   std::vector<double> ka, kb, kc;         // stiffness (beam_stiffness)
   std::vector<double> ric, ris, rjc, rjs; // r = conj(z_0) e0 for both ends
   int size() const { return (int) i.size(); }
@@ -41,13 +41,16 @@ struct BeamBatch {
   void zero_stiffness(int n) { ka[n] = kb[n] = kc[n] = 0.0; }    // a broken beam
 };
 
-// Breaking criteria of beam_break.h, evaluated inside the force loop.
-// Thresholds are per beam of the batch; inv_eps = 0 means "cannot rupture".
+// Breaking criteria of beam_break.h, evaluated inside the force loop, from one number
+// per beam, inv_eps = 1/eps_d (0: the beam cannot break), indexed like the batch:
+// rupture measure with inv_rot = inv_eps inv_p2, peeling when the peel force reaches
+// peel_coef eps_d (tested as force * inv_eps >= peel_coef).
 struct BeamBatchCheck {
-  const double *inv_eps = nullptr;    // 1/eps_d
-  const double *inv_rot = nullptr;    // 1/(p2 eps_d)
-  const double *peel = nullptr;       // peel force threshold (nullptr: no peeling)
-  double tx = 1.0, ty = 0.0;          // ring tangent
+  const double *inv_eps = nullptr;
+  double inv_p2 = 1.0;        // 1/p2
+  int peel = 0;               // evaluate peeling
+  double peel_coef = 0.0;     // p1 A / eps0 (> 0)
+  double tx = 1.0, ty = 0.0;  // ring tangent
 };
 
 // Per-beam results of beams first..last-1 of the batch, at index n - first.

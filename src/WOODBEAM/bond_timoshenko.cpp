@@ -220,8 +220,9 @@ void BondTimoshenko::compute(int eflag, int vflag)
   BeamBatchCheck bc;
   if (chk.active) {
     bc.inv_eps = chk.inv_eps;
-    bc.inv_rot = chk.inv_rot;
+    bc.inv_p2 = chk.inv_p2;
     bc.peel = chk.peel;
+    bc.peel_coef = chk.peel_coef;
     bc.tx = chk.tx;
     bc.ty = chk.ty;
   }
@@ -554,7 +555,7 @@ double BondTimoshenko::memory_usage()
 {
   double bytes = Bond::memory_usage();
   bytes += (double) cand_state.capacity() * sizeof(BeamState) + 2.0 * cand.capacity() * sizeof(int);
-  bytes += (double) batch.i.capacity() * (2 * sizeof(int) + 9 * sizeof(double));
+  bytes += (double) batch.i.capacity() * (2 * sizeof(int) + 8 * sizeof(double));
   bytes += (double) bout.fx.capacity() * 5 * sizeof(double) + bout.energy.capacity() * sizeof(double);
   return bytes;
 }

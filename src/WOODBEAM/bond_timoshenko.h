@@ -52,8 +52,9 @@ class BondTimoshenko : public Bond {
   struct BreakCheck {
     int active = 0;
     const double *inv_eps = nullptr;    // 1/eps_d per bondlist entry (0: cannot break)
-    const double *inv_rot = nullptr;    // 1/(p2 eps_d)
-    const double *peel = nullptr;       // peel force threshold (nullptr: no peeling)
+    double inv_p2 = 1.0;                // bending threshold p2 eps_d
+    int peel = 0;                       // peeling on/off
+    double peel_coef = 0.0;             // peel force threshold = peel_coef eps_d
     double tx = 1.0, ty = 0.0;          // ring tangent
   } check;
   std::vector<int> cand, cand_i1;

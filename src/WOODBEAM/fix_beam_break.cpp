@@ -143,12 +143,13 @@ void FixBeamBreak::pre_force(int /*vflag*/)
     bond->check.active = 0;
     return;
   }
-  if (thresh_stamp != neighbor->lastcall || (int) eps_d.size() != neighbor->nbondlist)
+  if (thresh_stamp != neighbor->lastcall || (int) inv_eps.size() != neighbor->nbondlist)
     build_thresholds();
   bond->check.active = 1;
   bond->check.inv_eps = inv_eps.data();
-  bond->check.inv_rot = inv_rot.data();
-  bond->check.peel = peel_flag ? peel_force.data() : nullptr;
+  bond->check.inv_p2 = 1.0 / p2;
+  bond->check.peel = peel_flag;
+  bond->check.peel_coef = p1 * peel_area / eps0;
   bond->check.tx = tx;
   bond->check.ty = ty;
 }
@@ -159,22 +160,12 @@ void FixBeamBreak::build_thresholds()
   const int nbondlist = neighbor->nbondlist;
   tagint *tag = atom->tag;
   int *mask = atom->mask;
-  eps_d.resize(nbondlist);
   inv_eps.resize(nbondlist);
-  inv_rot.resize(nbondlist);
-  peel_force.resize(nbondlist);
+  // one number per beam: 1/eps_d (0: outside the group, never breaks); the bending
+  // and peel thresholds are 1/(p2 eps_d) and p1 A eps_d/eps0 (see BeamBatchCheck)
   for (int n = 0; n < nbondlist; n++) {
     const int i = bondlist[n][0], j = bondlist[n][1];
-    const double e = weibull_inverse(beam_uniform(tag[i], tag[j], seed), m_weibull, eps0);
-    eps_d[n] = e;
-    if ((mask[i] & groupbit) && (mask[j] & groupbit)) {
-      inv_eps[n] = 1.0 / e;
-      inv_rot[n] = 1.0 / (p2 * e);
-      peel_force[n] = p1 * peel_area * e / eps0;
-    } else {    // beam outside the group: measures stay 0, no pull reaches infinity
-      inv_eps[n] = inv_rot[n] = 0.0;
-      peel_force[n] = HUGE_VAL;
-    }
+    inv_eps[n] = ((mask[i] & groupbit) && (mask[j] & groupbit)) ? 1.0 / threshold(tag[i], tag[j]) : 0.0;
   }
   thresh_stamp = neighbor->lastcall;
 }
@@ -199,7 +190,7 @@ void FixBeamBreak::post_force(int /*vflag*/)
     const int i2 = (bondlist[n][0] == i1) ? bondlist[n][1] : bondlist[n][0];
     const BeamState &b = bond->cand_state[k];
     int mech = PEEL;
-    double measure = rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_rot[n]);
+    double measure = rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_eps[n] / p2);
     if (measure >= 1.0) {
       mech = RUPTURE;
     } else {
@@ -214,7 +205,7 @@ void FixBeamBreak::post_force(int /*vflag*/)
                                  update->atime + (update->ntimestep - update->atimestep) * update->dt,
                                  (double) tag[i1], (double) tag[i2], (double) mech,
                                  0.5 * (x[i1][0] + x[i2][0]), 0.5 * (x[i1][1] + x[i2][1]),
-                                 b.strain, b.phi_i, b.phi_j, eps_d[n], measure, b.N, b.energy};
+                                 b.strain, b.phi_i, b.phi_j, threshold(tag[i1], tag[i2]), measure, b.N, b.energy};
       events.insert(events.end(), rec, rec + NCOLS);
     }
     bond->break_bond(n);
@@ -381,5 +372,5 @@ int FixBeamBreak::unpack_exchange(int nlocal, double *buf)
 double FixBeamBreak::memory_usage()
 {
   return (double) atom->nmax * sizeof(double) + (double) maxcount * 2 * sizeof(double) +
-      (double) events.capacity() * sizeof(double) + 4.0 * eps_d.capacity() * sizeof(double);
+      (double) events.capacity() * sizeof(double) + (double) inv_eps.capacity() * sizeof(double);
 }

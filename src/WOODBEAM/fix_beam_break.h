@@ -13,6 +13,7 @@ FixStyle(beam/break,FixBeamBreak);
 #ifndef LMP_FIX_BEAM_BREAK_H
 #define LMP_FIX_BEAM_BREAK_H
 
+#include "beam_break.h"
 #include "fix.h"
 
 #include <vector>
@@ -53,8 +54,13 @@ class FixBeamBreak : public Fix {
   // cumulative counts (global, identical on all ranks) and released energy
   double nrupture, npeel, energy_released;
   // thresholds of the current bond list, rebuilt after each reneighboring:
-  // eps_d, 1/eps_d, 1/(p2 eps_d), peel force (beams outside the group: never)
-  std::vector<double> eps_d, inv_eps, inv_rot, peel_force;
+  // 1/eps_d per bondlist entry (0: beam outside the group, never breaks)
+  std::vector<double> inv_eps;
+  // the quenched threshold eps_d of the beam between atoms with IDs a and b
+  double threshold(tagint a, tagint b) const
+  {
+    return WoodBeam::weibull_inverse(WoodBeam::beam_uniform(a, b, seed), m_weibull, eps0);
+  }
   bigint thresh_stamp;
   int due;
   // per-event records detected on this rank (cumulative), NCOLS values each

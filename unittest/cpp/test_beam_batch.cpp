@@ -4,7 +4,8 @@
 //    for small and large end rotations (series path and exact atan2 path), non-unit
 //    quaternions and any chord direction;
 //  * the exact path is taken exactly for the beams with |tan(phi/2)| >= 0.1;
-//  * the breaking criteria flag the same beams as the scalar criteria;
+//  * the breaking criteria (one threshold 1/eps_d per beam) flag the same beams as the
+//    scalar criteria;
 //  * zero-stiffness (broken) beams give zero loads; an empty batch is fine.
 
 #include "beam_batch.h"
@@ -156,16 +157,17 @@ TEST(BeamBatch, BreakingCriteriaFlagTheSameBeams)
     const int nb = s.batch.size();
     std::mt19937 g(9);
     std::uniform_real_distribution<double> U(0.0, 1.0);
-    std::vector<double> inv_eps(nb), inv_rot(nb), peel(nb);
+    std::vector<double> inv_eps(nb), inv_rot(nb);
+    const double inv_p2 = 0.5, coef = 10.0;    // peel force threshold = coef eps_d
     const double tx = std::cos(0.3), ty = std::sin(0.3);
     for (int n = 0; n < nb; n++) {
       const double eps_d = 0.005 + 0.02 * U(g);
-      inv_eps[n] = (n % 7 == 0) ? 0.0 : 1.0 / eps_d;    // some beams cannot rupture
-      inv_rot[n] = inv_eps[n] / 2.0;
-      peel[n] = (n % 5 == 0) ? HUGE_VAL : 300.0 * U(g);
+      // some beams cannot break (0), some are too strong to rupture but can peel (eps_d = 1)
+      inv_eps[n] = (n % 11 == 0) ? 0.0 : (n % 7 == 0) ? 1.0 : 1.0 / eps_d;
+      inv_rot[n] = inv_eps[n] * inv_p2;
     }
     for (const bool with_peel : {false, true}) {
-      BeamBatchCheck chk{inv_eps.data(), inv_rot.data(), with_peel ? peel.data() : nullptr, tx, ty};
+      BeamBatchCheck chk{inv_eps.data(), inv_p2, with_peel ? 1 : 0, coef, tx, ty};
       BeamBatchOut out;
       beam_batch_forces(s.batch, 0, s.batch.size(), s.x.data(), s.q.data(), false, &chk, out);
       std::vector<char> hit(nb, 0);
@@ -175,7 +177,7 @@ TEST(BeamBatch, BreakingCriteriaFlagTheSameBeams)
         const BeamState b = reference_state(s, n);
         const BeamForces f = beam_forces(b);
         const double rm = rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_rot[n]);
-        const double pm = peel_measure(f.fix, f.fiy, b.ex, b.ey, tx, ty) / peel[n];
+        const double pm = inv_eps[n] > 0.0 ? peel_measure(f.fix, f.fiy, b.ex, b.ey, tx, ty) / (coef / inv_eps[n]) : 0.0;
         if (std::fabs(rm - 1.0) < 1e-9 || std::fabs(pm - 1.0) < 1e-9) continue;    // ties
         const bool expect = rm >= 1.0 || (with_peel && pm >= 1.0);
         EXPECT_EQ(hit[n] != 0, expect) << "beam " << n << " rm " << rm << " pm " << pm;
@@ -195,8 +197,8 @@ TEST(BeamBatch, ChunksGiveTheSameResultsAsOnePass)
 {
   const Scene s = make_scene(1000, 0.4, 5);    // a mix of series and exact beams
   const int nb = s.batch.size();
-  std::vector<double> inv_eps(nb, 1.0 / 0.01), inv_rot(nb, 1.0 / 0.6), peel(nb, 1.0e9);
-  const BeamBatchCheck chk{inv_eps.data(), inv_rot.data(), peel.data(), 1.0, 0.0};
+  std::vector<double> inv_eps(nb, 1.0 / 0.01);
+  const BeamBatchCheck chk{inv_eps.data(), 0.01 / 0.6, 1, 1.0e11, 1.0, 0.0};
   BeamBatchOut all, part;
   beam_batch_forces(s.batch, 0, nb, s.x.data(), s.q.data(), true, &chk, all);
   std::vector<int> slow, hits;
