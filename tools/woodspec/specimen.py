@@ -339,6 +339,50 @@ class Specimen:
         return np.where(self.wall_kind == WALL_H, self.lattice.h, self.lattice.l)
 
 
+def balance_owners(walls, n, ties=None, cap=2):
+    """Orient the walls (which end is listed first) so that no node is the first atom of
+    more than cap walls (cap - 1 if it also holds a tie beam). LAMMPS (newton_bond on)
+    stores a bond with its first atom and sizes the per-atom bond arrays, and those of
+    the bond history, by the largest count; a honeycomb has 1.5 walls per node, so 2 is
+    always reachable. Over-full nodes hand a wall on along a path of owned walls to a
+    node with room (breadth-first search). The physics does not depend on the order."""
+    w = np.array(walls, copy=True)
+    limit = np.full(n, cap, np.int64) - (ties if ties is not None else 0)
+    own = np.bincount(w[:, 0], minlength=n)
+    over = np.nonzero(own > limit)[0]
+    if len(over) == 0:
+        return w
+    flat = w.ravel()
+    starts = np.concatenate([[0], np.cumsum(np.bincount(flat, minlength=n))])
+    inc = np.argsort(flat, kind="stable") // 2        # walls of each node, grouped by node
+    for v in over.tolist():
+        while own[v] > limit[v]:
+            prev, queue, found = {v: None}, [v], None
+            while queue and found is None:
+                x = queue.pop(0)
+                for e in inc[starts[x]:starts[x + 1]].tolist():
+                    if w[e, 0] != x:
+                        continue
+                    u = int(w[e, 1])
+                    if u in prev:
+                        continue
+                    prev[u] = (x, e)
+                    if own[u] < limit[u]:
+                        found = u
+                        break
+                    queue.append(u)
+            if found is None:
+                break                                  # no room reachable: leave as is
+            u = found
+            while prev[u] is not None:                 # flip the path: u takes one wall
+                x, e = prev[u]
+                w[e] = w[e, ::-1]
+                own[u] += 1
+                own[x] -= 1
+                u = x
+    return w
+
+
 def build(params):
     """Build the specimen for ``params`` (a :class:`Params`; resolved here)."""
     p = params.resolved()
@@ -449,15 +493,20 @@ def build(params):
 
     preset_lps = PRESETS[p.preset][4]
     atype = np.ones(n_nodes, np.int64)
+    ends = np.nonzero(pos[:, 0] <= cell)[0], np.nonzero(pos[:, 0] >= L - cell)[0]
+    if preset_lps:    # these nodes will also hold a tie beam (below)
+        n_ties = np.zeros(n_nodes, np.int64)
+        n_ties[np.concatenate(ends)] = 1
+    else:
+        n_ties = None
+    walls = balance_owners(walls, n_nodes, n_ties)
     bonds = walls
     btype = k + 1
     type_w = type_w_walls
     lp_ids = None
     ties = {}
     if preset_lps:
-        xs = pos[:, 0]
-        left = np.nonzero(xs <= cell)[0]
-        right = np.nonzero(xs >= L - cell)[0]
+        left, right = ends
         if len(left) < 2 or len(right) < 2:
             raise SpecimenError("specimen falls apart: an end face has no lattice left")
         off = p.lp_offset * W

@@ -140,6 +140,20 @@ def test_degrees_duplicates_connectivity(name):
     assert (deg[interior] == 3).all()
 
 
+@pytest.mark.parametrize("name", list(SPECS))
+def test_bond_owners_at_most_two(name):
+    # LAMMPS (newton_bond on) stores a bond with its first atom and sizes the per-atom bond
+    # and bond-history arrays by the largest count: every atom is first of <= 2 bonds
+    spec = spec_of(name)
+    own = np.bincount(spec.bonds[:, 0], minlength=spec.n_atoms)
+    assert own.max() <= 2
+    # the ties are listed node first (comm mode multi, see examples/common/tension.lmp)
+    ties = spec.bonds[spec.n_walls:]
+    assert (ties[:, 0] < spec.n_nodes).all() and (ties[:, 1] >= spec.n_nodes).all()
+    # the balancing only reorders: every wall is still there once
+    assert len(np.unique(np.sort(spec.bonds[:spec.n_walls], axis=1), axis=0)) == spec.n_walls
+
+
 @pytest.mark.parametrize("name", ["rt", "tr", "rt45", "rt30_tilt", "nail", "block", "block_p90"])
 def test_nodes_on_rotated_lattice(name):
     """The cut follows beta: nodes rotated back by -beta sit on the four basis sites."""
