@@ -35,6 +35,29 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+
+// the drag of fix viscous and viscous/sphere (-gamma v, -gamma omega) and the
+// constraint of fix enforce2d, in that order, on one atom
+static inline void drag_and_2d(double *v, double *f, double *omega, double *torque, bool damp,
+                               double gt, double gr, bool twod)
+{
+  if (damp) {
+    f[0] -= gt * v[0];
+    f[1] -= gt * v[1];
+    f[2] -= gt * v[2];
+    torque[0] -= gr * omega[0];
+    torque[1] -= gr * omega[1];
+    torque[2] -= gr * omega[2];
+  }
+  if (twod) {
+    v[2] = 0.0;
+    f[2] = 0.0;
+    omega[0] = 0.0;
+    omega[1] = 0.0;
+    torque[0] = 0.0;
+    torque[1] = 0.0;
+  }
+}
 using namespace FixConst;
 using MathConst::MY_PI;
 namespace Gear = WoodBeam::Gear;
@@ -243,22 +266,8 @@ void FixGear::damp_and_2d()
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (damp_flag && (mask[i] & damp_groupbit)) {
-      f[i][0] -= gamma_t * v[i][0];
-      f[i][1] -= gamma_t * v[i][1];
-      f[i][2] -= gamma_t * v[i][2];
-      torque[i][0] -= gamma_r * omega[i][0];
-      torque[i][1] -= gamma_r * omega[i][1];
-      torque[i][2] -= gamma_r * omega[i][2];
-    }
-    if (flag2d) {
-      v[i][2] = 0.0;
-      f[i][2] = 0.0;
-      omega[i][0] = 0.0;
-      omega[i][1] = 0.0;
-      torque[i][0] = 0.0;
-      torque[i][1] = 0.0;
-    }
+    drag_and_2d(v[i], f[i], omega[i], torque[i], damp_flag && (mask[i] & damp_groupbit), gamma_t,
+                gamma_r, flag2d);
   }
 }
 
@@ -334,22 +343,7 @@ void FixGear::final_integrate()
     // the drag of fix viscous and viscous/sphere on the predicted velocities, and the
     // constraint of fix enforce2d, in that order: the same operations those fixes do in
     // post_force, here after every post_force fix, in this one pass over the atoms
-    if (damp && (mask[i] & damp_bit)) {
-      f[i][0] -= gt * v[i][0];
-      f[i][1] -= gt * v[i][1];
-      f[i][2] -= gt * v[i][2];
-      torque[i][0] -= gr * omega[i][0];
-      torque[i][1] -= gr * omega[i][1];
-      torque[i][2] -= gr * omega[i][2];
-    }
-    if (twod) {
-      v[i][2] = 0.0;
-      f[i][2] = 0.0;
-      omega[i][0] = 0.0;
-      omega[i][1] = 0.0;
-      torque[i][0] = 0.0;
-      torque[i][1] = 0.0;
-    }
+    drag_and_2d(v[i], f[i], omega[i], torque[i], damp && (mask[i] & damp_bit), gt, gr, twod);
     double *s = state(i);
     const double minv = ftm2v / rmass[i];
     const double ax = f[i][0] * minv;
