@@ -217,15 +217,6 @@ void BondTimoshenko::compute(int eflag, int vflag)
   const int nb = batch.size();
 
   const BreakCheck chk = check;
-  BeamBatchCheck bc;
-  if (chk.active) {
-    bc.inv_eps = chk.inv_eps;
-    bc.inv_p2 = chk.inv_p2;
-    bc.peel = chk.peel;
-    bc.peel_coef = chk.peel_coef;
-    bc.tx = chk.tx;
-    bc.ty = chk.ty;
-  }
   if (chk.active) {
     cand.clear();
     cand_i1.clear();
@@ -237,7 +228,8 @@ void BondTimoshenko::compute(int eflag, int vflag)
   // chunks of CHUNK beams: their loads stay in L1 cache until added to the atoms
   for (int first = 0; first < nb; first += CHUNK) {
     const int last = MIN(nb, first + CHUNK), m = last - first;
-    beam_batch_forces(batch, first, last, xf, qf, eflag_either != 0, chk.active ? &bc : nullptr, bout);
+    beam_batch_forces(batch, first, last, xf, qf, eflag_either != 0, chk.active ? &chk.criteria : nullptr,
+                      bout);
     const int *I = batch.i.data() + first, *J = batch.j.data() + first;
     const double *fx = bout.fx.data(), *fy = bout.fy.data();
     const double *ti = bout.ti.data(), *tj = bout.tj.data();

@@ -51,11 +51,7 @@ class BondTimoshenko : public Bond {
   // reach them: their bondlist index, lower-tag atom and kinematics.
   struct BreakCheck {
     int active = 0;
-    const double *inv_eps = nullptr;    // 1/eps_d per bondlist entry (0: cannot break)
-    double inv_p2 = 1.0;                // bending threshold p2 eps_d
-    int peel = 0;                       // peeling on/off
-    double peel_coef = 0.0;             // peel force threshold = peel_coef eps_d
-    double tx = 1.0, ty = 0.0;          // ring tangent
+    WoodBeam::BeamBatchCheck criteria;    // thresholds per bondlist entry, ring tangent
   } check;
   std::vector<int> cand, cand_i1;
   std::vector<WoodBeam::BeamState> cand_state;

@@ -146,12 +146,7 @@ void FixBeamBreak::pre_force(int /*vflag*/)
   if (thresh_stamp != neighbor->lastcall || (int) inv_eps.size() != neighbor->nbondlist)
     build_thresholds();
   bond->check.active = 1;
-  bond->check.inv_eps = inv_eps.data();
-  bond->check.inv_p2 = 1.0 / p2;
-  bond->check.peel = peel_flag;
-  bond->check.peel_coef = p1 * peel_area / eps0;
-  bond->check.tx = tx;
-  bond->check.ty = ty;
+  bond->check.criteria = BeamBatchCheck{inv_eps.data(), 1.0 / p2, peel_flag, p1 * peel_area / eps0, tx, ty};
 }
 
 void FixBeamBreak::build_thresholds()
@@ -190,7 +185,9 @@ void FixBeamBreak::post_force(int /*vflag*/)
     const int i2 = (bondlist[n][0] == i1) ? bondlist[n][1] : bondlist[n][0];
     const BeamState &b = bond->cand_state[k];
     int mech = PEEL;
-    double measure = rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_eps[n] / p2);
+    // the bending threshold as the force loop forms it (inv_eps * (1/p2)): same decision
+    const BeamBatchCheck &c = bond->check.criteria;
+    double measure = rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_eps[n] * c.inv_p2);
     if (measure >= 1.0) {
       mech = RUPTURE;
     } else {

@@ -39,6 +39,21 @@ MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
            "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMPI_MCA_btl_vader_single_copy_mechanism": "none"}
 
 
+def copy_examples(tmp, folders):
+    """Scratch copy of examples/common and the input decks of ``folders`` under
+    tmp/examples, with tools/ linked beside it (the decks call ../../tools)."""
+    dst = Path(tmp) / "examples"
+    dst.mkdir()
+    shutil.copytree(REPO / "examples" / "common", dst / "common",
+                    ignore=shutil.ignore_patterns("__pycache__", "out"))
+    for f in folders:
+        (dst / f).mkdir()
+        for p in (REPO / "examples" / f).glob("in.*"):
+            shutil.copy(p, dst / f / p.name)
+    os.symlink(REPO / "tools", Path(tmp) / "tools")
+    return dst
+
+
 class LmpResult:
     def __init__(self, proc, cwd):
         self.returncode = proc.returncode

@@ -6,7 +6,6 @@ Checks: the outputs exist; the load rises linearly before the first break; beams
 break; the specimen separates; the data file and the node dumps are read with an
 independent reader (MDAnalysis), the damage column lies in [0, 1].
 """
-import os
 import shutil
 import subprocess
 import sys
@@ -16,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import LMP, REPO
+from conftest import LMP, REPO, copy_examples
 
 EX = REPO / "examples"
 sys.path.insert(0, str(EX / "common"))
@@ -24,19 +23,6 @@ import crack_metrics  # noqa: E402
 
 SMALL = "--length 0.8 --width 0.4 --notch-depth 0.1"
 TENSION = ["rt", "tr", "rt45"]
-
-
-def _copy_examples(tmp, folders):
-    dst = tmp / "examples"
-    dst.mkdir()
-    shutil.copytree(EX / "common", dst / "common",
-                    ignore=shutil.ignore_patterns("__pycache__"))
-    for f in folders:
-        (dst / f).mkdir()
-        for p in (EX / f).glob("in.*"):
-            shutil.copy(p, dst / f / p.name)
-    os.symlink(REPO / "tools", tmp / "tools")
-    return dst
 
 
 def _run(cwd, deck, timeout=240):
@@ -83,7 +69,7 @@ def _dump_column(path, name):
 def tension_runs(tmp_path_factory):
     """Run the three small tension decks once (about 10 s each)."""
     tmp = tmp_path_factory.mktemp("ex")
-    root = _copy_examples(tmp, [f"{c}_tension" for c in TENSION])
+    root = copy_examples(tmp, [f"{c}_tension" for c in TENSION])
     out = {}
     for c in TENSION:
         d = root / f"{c}_tension"
@@ -189,7 +175,7 @@ def test_tension_files_mdanalysis(cfg, tension_runs):
 def moduli_run(tmp_path_factory):
     """examples/moduli on 0.25 x 0.25 mm periodic blocks (one ring in the graded one)."""
     tmp = tmp_path_factory.mktemp("mod")
-    root = _copy_examples(tmp, ["moduli"])
+    root = copy_examples(tmp, ["moduli"])
     d = root / "moduli"
     shutil.copy(EX / "moduli" / "moduli.py", d)
     tool = ["/usr/bin/python3", str(REPO / "tools" / "woodspec_cli.py"), "block", "--periodic", "--length", "0.25", "--width", "0.25"]
@@ -227,7 +213,7 @@ def test_moduli_graded(moduli_run):
 
 # ---------------------------------------------------------------- nail
 def test_nail_small(tmp_path):
-    root = _copy_examples(tmp_path, ["nail"])
+    root = copy_examples(tmp_path, ["nail"])
     d = root / "nail"
     shutil.copy(EX / "nail" / "nail_metrics.py", d)
     (d / "in.small").write_text('variable spec index nail_small\n'

@@ -10,15 +10,13 @@ scene on a vibrating periodic block and on a notched specimen pulled until beams
 break, on 1 and 2 ranks; examples/common/tension.lmp (which uses the keywords) equals
 its former version with the three fixes; bad keyword values stop with a clear ERROR.
 """
-import os
 import re
-import shutil
 import subprocess
 import sys
 
 import pytest
 
-from conftest import LMP, MPIRUN, REPO, run_lmp
+from conftest import LMP, MPIRUN, REPO, copy_examples, run_lmp
 
 sys.path.insert(0, str(REPO / "bench"))
 import common as C  # noqa: E402
@@ -67,13 +65,7 @@ def test_damp_keyword_equals_separate_fixes(tmp_path, kind, np):
 def test_tension_deck_equals_three_fixes(tmp_path):
     """examples/common/tension.lmp with the keyword against the same deck with fix viscous,
     viscous/sphere and enforce2d (its former lines)."""
-    ex = tmp_path / "examples"
-    ex.mkdir()
-    shutil.copytree(REPO / "examples" / "common", ex / "common",
-                    ignore=shutil.ignore_patterns("__pycache__", "out"))
-    (ex / "rt_tension").mkdir()
-    shutil.copy(REPO / "examples" / "rt_tension" / "in.rt_tension", ex / "rt_tension")
-    os.symlink(REPO / "tools", tmp_path / "tools")
+    ex = copy_examples(tmp_path, ["rt_tension"])
     deck = (ex / "common" / "tension.lmp").read_text()
     new = "fix gear all gear disc damp ${damp} ${damp} lattice enforce2d\n"
     assert new in deck

@@ -12,26 +12,18 @@ single with a message; a bad -var ghost stops with an error.
 """
 import os
 import re
-import shutil
 import subprocess
-from pathlib import Path
 
 import pytest
 
-from conftest import LMP, MPI_ENV, MPIRUN, REPO
+from conftest import LMP, MPI_ENV, MPIRUN, copy_examples
 
 SMALL = "--length 0.8 --width 0.4 --notch-depth 0.1"
 STEPS = 3000
 
 
 def _setup(tmp):
-    ex = tmp / "examples"
-    ex.mkdir()
-    shutil.copytree(REPO / "examples" / "common", ex / "common",
-                    ignore=shutil.ignore_patterns("__pycache__", "out"))
-    (ex / "rt_tension").mkdir()
-    shutil.copy(REPO / "examples" / "rt_tension" / "in.rt_tension", ex / "rt_tension")
-    os.symlink(REPO / "tools", tmp / "tools")
+    ex = copy_examples(tmp, ["rt_tension"])
     d = ex / "rt_tension"
     (d / "in.small").write_text(
         f'variable spec index rt_small\nvariable tool_args index "{SMALL}"\n'
