@@ -8,7 +8,7 @@ side by side (unless --no-separate) the former scene with fix viscous + viscous/
 + enforce2d (identical results, three more passes over the atoms); the block *vibrates* from a small random
 velocity (velocity create 1 K: no beam breaks, the breaking check still runs on every
 beam every step). Output at the examples' rates: thermo 1000, dump custom of the nodes,
-dump local of every beam (compute bond/local) and of the cracks every 2000 steps.
+dump beam of every beam and dump local of the cracks every 2000 steps.
 
 A run of S steps with 1e6 nodes cannot cover 2000 steps in the time budget, so each run
 has thermo and dumps every S/2 steps (2 output events inside the loop) and the cost is

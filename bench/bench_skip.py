@@ -13,8 +13,9 @@ run round-robin, best of --repeat:
     time: (Loop(nevery 1) - Loop(no fix)) / Bond(no fix) (the bond style also stores
     the kinematics for the fix on due steps only, so the difference of the whole loop
     is the honest cost).
-(c) per-beam output: dump local of compute bond/local (+ property/local) every 100 /
-    every 10000 / no dump.
+(c) per-beam output: dump beam (the scene's) every 100 / every 10000 / no dump, and
+    dump local of compute bond/local + property/local (same rows plus the broken beams)
+    every 100 side by side.
 (d) passes over the atoms: the drag and the 2d constraint inside fix gear (`damp 50 50
     lattice enforce2d`, the scene) against fix viscous + viscous/sphere + enforce2d
     (identical results), on a block of --d-nodes (default 1e6: where every pass streams
@@ -142,9 +143,10 @@ def part_b(a, v, res, NB, S):
 
 def part_c(a, v, res, NB, S):
     # (c) per-beam output
-    C.log("(c) per-beam dump local")
+    C.log("(c) per-beam dump")
     only = dict(node_dump=False, crack_dump=False)
     alt = C.alternate({"every100": v("bd100", dump_every=100, beam_dump=100, **only),
+                       "every100_local": v("bd100l", dump_every=100, beam_dump=100, beam_style="local", **only),
                        "every10000": v("bd10000", dump_every=10000, beam_dump=10000, **only),
                        "none": v("bd0")}, a.repeat)
     c100, c1e4, c0 = (alt[k]["best"] for k in ("every100", "every10000", "none"))
@@ -154,11 +156,13 @@ def part_c(a, v, res, NB, S):
         output_s={k: C.sec(alt[k]["best"], "Output") for k in alt},
         loop_ratio_100_over_none=c100["loop_s"] / c0["loop_s"],
         loop_ratio_10000_over_none=c1e4["loop_s"] / c0["loop_s"],
+        output_ratio_local_over_beam=C.sec(alt["every100_local"]["best"], "Output") / C.sec(c100, "Output"),
         ns_per_beam_per_dump=C.sec(c100, "Output") / (NB * (S // 100)) * 1e9)
     rc = res["c_beam_dump"]
     C.log(f"RATIOS skip(c): Loop beam-dump every 100 / none = {rc['loop_ratio_100_over_none']:.3f}, "
           f"every 10000 / none = {rc['loop_ratio_10000_over_none']:.3f}; "
-          f"{rc['ns_per_beam_per_dump']:.0f} ns per beam per dump")
+          f"{rc['ns_per_beam_per_dump']:.0f} ns per beam per dump; Output dump local (bond/local + "
+          f"property/local) / dump beam = {rc['output_ratio_local_over_beam']:.3f}")
 
 
 def part_d(a, res):

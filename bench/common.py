@@ -122,7 +122,7 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.
                thermo=1000, dump_every=2000, node_dump=True, beam_dump=True,
                crack_dump=True, pair_zero=False, vel_T=1.0, dt=0.0008,
                balance=None, processors=None, outdir="out", extra_pre="", extra_run="",
-               ghost="multi", dump_buffer_no=True, damp_in_gear=True):
+               ghost="multi", dump_buffer_no=True, damp_in_gear=True, beam_style="beam"):
     """Full fracture scene on a specimen. Periodic blocks just vibrate from a small
     random velocity (no loading points); notched specimens are pulled through their
     right loading point at 0.2 um/us (left one held). dump_every=0 switches off all
@@ -135,7 +135,10 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.
     buffer no` on every dump (as the example decks): no text copy of a snapshot in memory.
     damp_in_gear: the drag and the 2d constraint by fix gear's `damp gamma gamma lattice
     enforce2d` (one pass over the atoms, as examples/common/tension.lmp) instead of fix
-    viscous + viscous/sphere + enforce2d (identical results, test_gear_damp.py)."""
+    viscous + viscous/sphere + enforce2d (identical results, test_gear_damp.py).
+    beam_style: the per-beam dump by WOODBEAM's dump beam (atom IDs and state written
+    straight into the dump buffer, as the example decks) or "local": dump local of LAMMPS'
+    compute bond/local + compute property/local (the same rows, test_dump_beam.py)."""
     periodic = spec["box"].get("periodic", False)
     lp = spec.get("loading_points")
     L = []
@@ -197,8 +200,11 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.
                 a("dump_modify nodes buffer no")
         if beam_dump:
             be = beam_dump if isinstance(beam_dump, int) and beam_dump is not True else dump_every
-            a("compute beam lattice bond/local b1 b2 b3 b4\ncompute bat lattice property/local batom1 batom2")
-            a(f"dump beams all local {be} {outdir}/beams.*.dump c_bat[1] c_bat[2] c_beam[1] c_beam[2] c_beam[3] c_beam[4]")
+            if beam_style == "local":
+                a("compute beam lattice bond/local b1 b2 b3 b4\ncompute bat lattice property/local batom1 batom2")
+                a(f"dump beams all local {be} {outdir}/beams.*.dump c_bat[1] c_bat[2] c_beam[1] c_beam[2] c_beam[3] c_beam[4]")
+            else:
+                a(f"dump beams lattice beam {be} {outdir}/beams.*.dump atom1 atom2 strain phi_i phi_j N")
             if dump_buffer_no:
                 a("dump_modify beams buffer no")
         if crack_dump and brk:

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Run all WOODBEAM benchmarks one after the other and print their RATIOS lines.
 
-    /usr/bin/python3 bench/run_all.py [--quick] [--only scaling mpi skip bond gear profile]
+    /usr/bin/python3 bench/run_all.py [--quick] [--only scaling mpi skip bond gear profile profile_sizes]
 
 Default: ~15 min on the 2-core machine; --quick: smoke versions (~1-2 min in all).
 Each benchmark writes bench/results/<name>.json (+ PNG); --quick writes to
@@ -26,7 +26,11 @@ ALL = {
     "bond": "bench_bond.py",
     "gear": "bench_gear.py",
     "profile": "profile_callgrind.py",
+    "profile_sizes": "profile_callgrind.py",
 }
+# extra arguments (full run, --quick run); the 1e6-node count (~20 min under callgrind) is
+# run by hand: profile_callgrind.py --sizes 1e3 1e4 1e5 1e6
+ARGS = {"profile_sizes": (["--sizes", "1e3", "1e4", "1e5"], ["--sizes", "1e3", "3e3"])}
 
 # summary lines of the benchmarks owned by others (they print no RATIOS line)
 EXTRA = {"bond": ("ratio", "x bpm", "over"), "gear": ("cost per step", "ratio")}
@@ -77,6 +81,10 @@ def summary(res):
     d = load("profile_callgrind.json")
     if d:
         print(f"profile: {d['ir_per_node_step']:.0f} instructions per node-step")
+    d = load("profile_callgrind_sizes.json")
+    if d:
+        print(f"profile sizes: exponent of instructions/step vs N {d['exponent']:.3f} (" +
+              ", ".join(f"{r['nodes']}: {r['ir_per_node_step']:.0f}" for r in d["rows"]) + " per node-step)")
 
 
 def main():
@@ -92,7 +100,7 @@ def main():
         if not script.exists():
             print(f"== {name}: {script.name} missing, skipped", flush=True)
             continue
-        cmd = [PY, str(script)] + (["--quick"] if a.quick else [])
+        cmd = [PY, str(script)] + (["--quick"] if a.quick else []) + list(ARGS.get(name, ([], []))[int(a.quick)])
         if a.quick and name == "bond":      # smoke runs never overwrite the full results
             cmd += ["--out", str(HERE / "results" / "quick" / "bench_bond.json")]
         elif a.quick and name == "gear":

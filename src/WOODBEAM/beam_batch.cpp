@@ -20,6 +20,14 @@ void BeamBatch::clear()
   for (auto *v : {&L, &ka, &kb, &kc, &ric, &ris, &rjc, &rjs}) v->clear();
 }
 
+void BeamBatch::reserve(int n)
+{
+  if (n <= (int) i.capacity()) return;
+  const std::size_t cap = (std::size_t) n + n / 32;
+  for (auto *v : {&i, &j}) v->reserve(cap);
+  for (auto *v : {&L, &ka, &kb, &kc, &ric, &ris, &rjc, &rjs}) v->reserve(cap);
+}
+
 void BeamBatch::add(int ia, int ja, const BeamReference &ref, const BeamStiffness &k)
 {
   i.push_back(ia);

@@ -37,6 +37,7 @@ struct BeamBatch {
   std::vector<double> ric, ris, rjc, rjs; // r = conj(z_0) e0 for both ends
   int size() const { return (int) i.size(); }
   void clear();
+  void reserve(int n);    // capacity for n beams (+3 %) if it has less: no doubling
   void add(int ia, int ja, const BeamReference &ref, const BeamStiffness &k);
   void zero_stiffness(int n) { ka[n] = kb[n] = kc[n] = 0.0; }    // a broken beam
 };

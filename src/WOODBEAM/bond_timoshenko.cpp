@@ -13,6 +13,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "special_release.h"
 
 #include <cmath>
 #include <cstring>
@@ -153,6 +154,7 @@ void BondTimoshenko::init_style()
   batch_stamp = -1;    // coefficients may have changed; Neighbor::init() resets ncalls
   section.resize(atom->nbondtypes + 1);
   for (int i = 1; i <= atom->nbondtypes; i++) section[i] = beam_section(E[i], G[i], w[i], depth[i]);
+  woodbeam_special_lists(lmp, "Bond style timoshenko");
 }
 
 /* ----------------------------------------------------------------------
@@ -308,6 +310,7 @@ void BondTimoshenko::build_batch()
   double **bondstore = fix_bond_history->bondstore;
   tagint *tag = atom->tag;
   batch.clear();
+  batch.reserve(nbondlist);    // push_back's doubling would hold up to 2x the memory
   for (int n = 0; n < nbondlist; n++) {
     int i1 = bondlist[n][0], i2 = bondlist[n][1];
     if (tag[i2] < tag[i1]) std::swap(i1, i2);
@@ -475,6 +478,7 @@ double BondTimoshenko::omega_max_sq(double inertia_factor)
   for (int i = 0; i < atom->nlocal; i++) wmax = MAX(wmax, MAX(rows[2 * i], rows[2 * i + 1]));
   double all;
   MPI_Allreduce(&wmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  std::vector<double>().swap(gersh_rows);    // only needed at setup: 16 bytes per atom
   return all;
 }
 

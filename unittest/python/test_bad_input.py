@@ -116,6 +116,11 @@ CASES = {
                                    "group one contains no beams"),
     "gear_on_radius_zero": (dict(), dict(extra="set atom 2 diameter 0.0"),
                             "Fix gear requires finite-size particles with radius > 0 and mass > 0"),
+    # --- per-beam dump
+    "dump_beam_unknown_value": ({}, dict(extra="dump d all beam 10 d.dump atom1 bogus"),
+                                "Dump beam: unknown value bogus"),
+    "dump_beam_no_values": ({}, dict(extra="dump d all beam 10 d.dump"),
+                            "dump beam command: missing argument"),
     # huge dt: with check 1 fix gear's own blow-up ERROR names the timestep
     "huge_dt_check_1": (dict(pos=[(0.0, 0.0), (10.0, 0.5), (20.0, 0.0)]),
                         dict(fix="fix g all gear check 1", dt="1.0", nrun="1000"),

@@ -155,19 +155,26 @@ def test_tension_files_mdanalysis(cfg, tension_runs):
     allf = crack_metrics.wall_families(fake, d / f"{spec}.data", meta["ring_tangent_angle_deg"])
     assert allf["t_rupture"] == meta["counts"]["walls_h"]
     assert allf["r_rupture"] == meta["counts"]["walls_l"]
-    # beams dumps (dump local of the intact walls; ties are not in the lattice group):
-    # all walls at step 0, fewer afterwards, valid atom IDs
-    for dump in sorted((d / "out").glob("beams.*.dump")):
+    _check_beam_dumps(d / "out", meta["counts"]["walls"], meta["counts"]["nodes"])
+
+
+def _check_beam_dumps(out, walls, nodes):
+    """beams.*.dump (dump beam of the intact walls; tie beams are not in the lattice
+    group): all walls at step 0, fewer in the last one (walls broke), valid atom IDs."""
+    dumps = sorted(out.glob("beams.*.dump"), key=lambda p: int(p.name.split(".")[1]))
+    assert len(dumps) >= 2 and dumps[0].name == "beams.0.dump"
+    for dump in dumps:
         lines = dump.read_text().splitlines()
         k = lines.index(next(l for l in lines if l.startswith("ITEM: ENTRIES")))
         assert lines[k].split()[2:] == ["atom1", "atom2", "strain", "phi_i", "phi_j", "N"]
         rows = np.array([l.split() for l in lines[k + 1:]], dtype=float)
+        assert int(lines[3]) == len(rows)
         ids = rows[:, :2].astype(int)
-        assert ids.min() >= 1 and ids.max() <= meta["counts"]["nodes"]
-        if dump.name == "beams.0.dump":
-            assert len(rows) == meta["counts"]["walls"]
-        else:
-            assert len(rows) <= meta["counts"]["walls"]
+        assert ids.min() >= 1 and ids.max() <= nodes
+        assert len(rows) <= walls
+        if dump == dumps[0]:
+            assert len(rows) == walls
+    assert len(rows) < walls, "no wall is missing from the last beams dump"
 
 
 # ---------------------------------------------------------------- moduli
@@ -238,3 +245,4 @@ def test_nail_small(tmp_path):
     r = np.hypot(*(cr[:, 5:7] - c).T)
     assert np.median(r) < 200.0
     assert (d / "out" / "nail_cracks.png").is_file()
+    _check_beam_dumps(d / "out", meta["counts"]["walls"], meta["counts"]["nodes"])

@@ -1,0 +1,266 @@
+/* ----------------------------------------------------------------------
+   WOODBEAM package: dump beam (see dump_beam.h)
+
+   Rows are the intact beams of compute bond/local, in its order: every bond of
+   an owned atom in the group whose partner is in the group (with newton_bond
+   off once, from its lower-ID end). Broken beams (negative type; compute
+   bond/local lists them with zero state) are left out, so that a crack is a
+   gap in the bonds OVITO draws from the file. The values come from bond_style
+   timoshenko's single().
+   Header, formats (%d for IDs and type, %g else; dump_modify format line /
+   int / float / N, colname, label) and buffer yes/no follow dump local.
+------------------------------------------------------------------------- */
+
+#include "dump_beam.h"
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "bond.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+static constexpr int ONEFIELD = 32;      // characters per value in the text buffer
+static constexpr int DELTA = 1048576;    // growth of the text buffer
+
+// names of bond_style timoshenko's single() extra values (svector), in order
+static const char *const STATE_NAMES[] = {"strain", "phi_i", "phi_j", "N", "V", "Mi", "Mj"};
+static constexpr int NSTATE = sizeof(STATE_NAMES) / sizeof(STATE_NAMES[0]);
+
+DumpBeam::DumpBeam(LAMMPS *lmp, int narg, char **arg) : Dump(lmp, narg, arg), label("ENTRIES")
+{
+  if (narg < 6) utils::missing_cmd_args(FLERR, "dump beam", error);
+  if (atom->avec->bonds_allow == 0) error->all(FLERR, "Dump beam requires an atom style with bonds");
+  if (binary) error->all(FLERR, "Dump beam writes text files only");
+  clearstep = 1;
+  if (utils::inumeric(FLERR, arg[3], false, lmp) <= 0)
+    error->all(FLERR, "Dump beam: output interval must be > 0, got {}", arg[3]);
+
+  std::string fmt;
+  for (int iarg = 5; iarg < narg; iarg++) {
+    const char *a = arg[iarg];
+    int s;
+    if (strcmp(a, "atom1") == 0) s = ATOM1;
+    else if (strcmp(a, "atom2") == 0) s = ATOM2;
+    else if (strcmp(a, "type") == 0) s = TYPE;
+    else if (strcmp(a, "energy") == 0) s = ENERGY;
+    else {
+      s = 0;
+      while (s < NSTATE && strcmp(a, STATE_NAMES[s]) != 0) s++;
+      if (s == NSTATE)
+        error->all(FLERR, "Dump beam: unknown value {} (use atom1 atom2 type energy strain phi_i phi_j N V "
+                   "Mi Mj)", a);
+    }
+    source.push_back(s);
+    is_int.push_back(s == ATOM1 || s == ATOM2 || s == TYPE);
+    fmt += is_int.back() ? "%d " : "%g ";
+    if (!columns_default.empty()) columns_default += " ";
+    columns_default += a;
+    key2col[a] = iarg - 5;
+  }
+  size_one = (int) source.size();
+  fmt.resize(fmt.size() - 1);
+  format_default = utils::strdup(fmt);
+  format_column_user = new char *[size_one];
+  for (int i = 0; i < size_one; i++) format_column_user[i] = nullptr;
+  keyword_user.resize(size_one);
+  vformat.resize(size_one);
+  buffer_allow = 1;
+  buffer_flag = 1;
+}
+
+DumpBeam::~DumpBeam()
+{
+  for (int i = 0; i < size_one; i++) delete[] format_column_user[i];
+  delete[] format_column_user;
+}
+
+void DumpBeam::init_style()
+{
+  if (force->bond == nullptr || !force->bond_match("timoshenko"))
+    error->all(FLERR, "Dump beam requires bond_style timoshenko");
+  if (force->bond->single_extra < NSTATE)
+    error->all(FLERR, "Dump beam: the bond style gives {} state values, needs {}", force->bond->single_extra,
+               NSTATE);
+  if (sort_flag && sortcol == 0) error->all(FLERR, "Dump beam cannot sort by atom ID");
+
+  // column labels: defaults, or dump_modify colname
+  columns.clear();
+  int icol = 0;
+  for (const auto &item : utils::split_words(columns_default)) {
+    if (!columns.empty()) columns += " ";
+    columns += keyword_user[icol].empty() ? item : keyword_user[icol];
+    ++icol;
+  }
+
+  // formats, lowest to highest priority: line, int/float, column
+  delete[] format;
+  format = utils::strdup(format_line_user ? format_line_user : format_default);
+  auto words = utils::split_words(format);
+  if ((int) words.size() < size_one) error->all(FLERR, "Dump_modify format line is too short: {}", format);
+  for (int i = 0; i < size_one; i++) {
+    if (format_column_user[i]) vformat[i] = format_column_user[i];
+    else if (is_int[i] && format_int_user) vformat[i] = format_int_user;
+    else if (!is_int[i] && format_float_user) vformat[i] = format_float_user;
+    else vformat[i] = words[i];
+    vformat[i] += " ";
+  }
+
+  domain->boundary_string(boundstr);
+  if (multifile == 0) openfile();
+}
+
+int DumpBeam::modify_param(int narg, char **arg)
+{
+  if (strcmp(arg[0], "label") == 0) {
+    if (narg < 2) utils::missing_cmd_args(FLERR, "dump_modify label", error);
+    label = arg[1];
+    return 2;
+  }
+  if (strcmp(arg[0], "format") == 0) {
+    if (narg >= 2 && strcmp(arg[1], "none") == 0) {
+      for (int i = 0; i < size_one; i++) {
+        delete[] format_column_user[i];
+        format_column_user[i] = nullptr;
+      }
+      return 2;
+    }
+    if (narg < 3) utils::missing_cmd_args(FLERR, "dump_modify format", error);
+    if (strcmp(arg[1], "int") == 0) {
+      delete[] format_int_user;
+      format_int_user = utils::strdup(arg[2]);
+    } else if (strcmp(arg[1], "float") == 0) {
+      delete[] format_float_user;
+      format_float_user = utils::strdup(arg[2]);
+    } else {
+      const int i = utils::inumeric(FLERR, arg[1], false, lmp) - 1;
+      if (i < 0 || i >= size_one) error->all(FLERR, "Dump_modify format column {} out of range", arg[1]);
+      delete[] format_column_user[i];
+      format_column_user[i] = utils::strdup(arg[2]);
+    }
+    return 3;
+  }
+  return 0;
+}
+
+// the header of dump local
+void DumpBeam::write_header(bigint ndump)
+{
+  if (me != 0) return;
+  if (unit_flag && !unit_count) {
+    ++unit_count;
+    utils::print(fp, "ITEM: UNITS\n{}\n", update->unit_style);
+  }
+  if (time_flag) utils::print(fp, "ITEM: TIME\n{:.16}\n", compute_time());
+  utils::print(fp, "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF {}\n{}\n", update->ntimestep, label, ndump);
+  if (domain->triclinic)
+    utils::print(fp,
+                 "ITEM: BOX BOUNDS xy xz yz {}\n{:>1.16e} {:>1.16e} {:>1.16e}\n{:>1.16e} {:>1.16e} "
+                 "{:>1.16e}\n{:>1.16e} {:>1.16e} {:>1.16e}\n",
+                 boundstr, boxxlo, boxxhi, boxxy, boxylo, boxyhi, boxxz, boxzlo, boxzhi, boxyz);
+  else
+    utils::print(fp, "ITEM: BOX BOUNDS {}\n{:>1.16e} {:>1.16e}\n{:>1.16e} {:>1.16e}\n{:>1.16e} {:>1.16e}\n",
+                 boundstr, boxxlo, boxxhi, boxylo, boxyhi, boxzlo, boxzhi);
+  utils::print(fp, "ITEM: {} {}\n", label, columns);
+}
+
+int DumpBeam::count()
+{
+  return rows(false);
+}
+
+void DumpBeam::pack(tagint * /*ids*/)
+{
+  rows(true);
+}
+
+/* ----------------------------------------------------------------------
+   count (fill = false) or write the rows into buf, in compute bond/local's order
+------------------------------------------------------------------------- */
+
+int DumpBeam::rows(bool fill)
+{
+  double **x = atom->x;
+  tagint *tag = atom->tag;
+  int *mask = atom->mask;
+  int *num_bond = atom->num_bond;
+  tagint **bond_atom = atom->bond_atom;
+  int **bond_type = atom->bond_type;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  Bond *bond = force->bond;
+
+  int m = 0;
+  for (int i1 = 0; i1 < nlocal; i1++) {
+    if (!(mask[i1] & groupbit)) continue;
+    for (int k = 0; k < num_bond[i1]; k++) {
+      const int btype = bond_type[i1][k];
+      const int i2 = atom->map(bond_atom[i1][k]);
+      if (i2 < 0 || !(mask[i2] & groupbit)) continue;
+      if (newton_bond == 0 && tag[i1] > tag[i2]) continue;
+      if (btype <= 0) continue;    // broken
+      if (fill) {
+        double dx = x[i1][0] - x[i2][0], dy = x[i1][1] - x[i2][1], dz = x[i1][2] - x[i2][2];
+        domain->minimum_image(dx, dy, dz);
+        double fbond;
+        const double energy = bond->single(btype, dx * dx + dy * dy + dz * dz, i1, i2, fbond);
+        double *row = buf + (bigint) m * size_one;
+        for (int c = 0; c < size_one; c++) {
+          const int s = source[c];
+          if (s == ATOM1) row[c] = tag[i1];
+          else if (s == ATOM2) row[c] = tag[i2];
+          else if (s == TYPE) row[c] = btype;
+          else if (s == ENERGY) row[c] = energy;
+          else row[c] = bond->svector[s];
+        }
+      }
+      m++;
+    }
+  }
+  return m;
+}
+
+/* ----------------------------------------------------------------------
+   text output: one line per beam (buffer yes: the lines of all ranks as one string)
+------------------------------------------------------------------------- */
+
+int DumpBeam::convert_string(int n, double *mybuf)
+{
+  int offset = 0, m = 0;
+  for (int i = 0; i < n; i++) {
+    if (offset + size_one * ONEFIELD > maxsbuf) {
+      if ((bigint) maxsbuf + DELTA > MAXSMALLINT) return -1;
+      maxsbuf += DELTA;
+      memory->grow(sbuf, maxsbuf, "dump:sbuf");
+    }
+    for (int j = 0; j < size_one; j++, m++) {
+      const int room = maxsbuf - offset;
+      if (is_int[j]) offset += snprintf(&sbuf[offset], room, vformat[j].c_str(), static_cast<tagint>(mybuf[m]));
+      else offset += snprintf(&sbuf[offset], room, vformat[j].c_str(), mybuf[m]);
+    }
+    offset += snprintf(&sbuf[offset], maxsbuf - offset, "\n");
+  }
+  return offset;
+}
+
+void DumpBeam::write_data(int n, double *mybuf)
+{
+  if (buffer_flag == 1) {
+    if (mybuf) fwrite(mybuf, sizeof(char), n, fp);
+    return;
+  }
+  int m = 0;
+  for (int i = 0; i < n; i++) {
+    for (int j = 0; j < size_one; j++, m++) {
+      if (is_int[j]) fprintf(fp, vformat[j].c_str(), static_cast<tagint>(mybuf[m]));
+      else fprintf(fp, vformat[j].c_str(), mybuf[m]);
+    }
+    fprintf(fp, "\n");
+  }
+}

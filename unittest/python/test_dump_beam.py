@@ -1,0 +1,112 @@
+"""dump beam (WOODBEAM) writes the intact-beam rows of dump local of compute bond/local +
+compute property/local (the former per-beam dump of the decks), with one copy of the
+data in memory: the same lines (column header aside; broken beams, which bond/local
+lists with zero state, left out) on 1 and 2 ranks, newton_bond on and off; exact integer
+atom IDs; clear errors."""
+import sys
+
+import pytest
+
+from conftest import MPIRUN, REPO, run_lmp
+
+sys.path.insert(0, str(REPO / "bench"))
+import common as C  # noqa: E402
+
+COLS = "atom1 atom2 strain phi_i phi_j N"
+
+
+def beam_files(out):
+    return sorted(p.name for p in out.glob("beams.*.dump"))
+
+
+@pytest.mark.parametrize("np,newton", [(1, "on"), (2, "on"), (2, "off")])
+def test_same_rows_as_bond_local(tmp_path, np, newton):
+    if np > 1 and not MPIRUN:
+        pytest.skip("no mpirun")
+    data, js = C.specimen("rt", "rt_dumpbeam", ["--length", "0.8", "--width", "0.4", "--notch-depth", "0.1"],
+                          workdir=tmp_path)
+    outs = {}
+    for style in ("beam", "local"):
+        out = tmp_path / f"out_{style}"
+        out.mkdir()
+        # pulled fast so that beams break within the run
+        deck = C.scene_deck(data, js, 3000, thermo=1000, dump_every=1000, outdir=out.name, beam_style=style,
+                            ghost="multi" if newton == "on" else "single",
+                            extra_pre=f"newton on {newton}" if newton == "off" else "")
+        deck = deck.replace("velocity right set 0.2", "velocity right set 20.0")
+        if style == "local":
+            # the bond types, row by row (negative: broken)
+            deck = deck.replace("\nrun 3000", f"\ncompute bt lattice property/local btype\n"
+                                f"dump bt all local 1000 {out.name}/types.*.dump c_bt\nrun 3000")
+        if newton == "off":
+            deck = deck.replace("atom_style bpm/sphere", "newton on off\natom_style bpm/sphere")
+            deck = deck.replace(f"\nnewton on {newton}\n", "\n")
+        assert ("beam 1000" in deck) == (style == "beam")
+        run_lmp(deck, tmp_path, np=np)
+        outs[style] = out
+    names = beam_files(outs["beam"])
+    assert names == beam_files(outs["local"]) and len(names) == 4
+    broken = 0
+    for name in names:
+        a = (outs["beam"] / name).read_text().splitlines()
+        b = (outs["local"] / name).read_text().splitlines()
+        types = [int(float(t)) for t in (outs["local"] / name.replace("beams", "types")).read_text().splitlines()[9:]]
+        assert len(types) == len(b) - 9 > 0
+        assert a[8] == "ITEM: ENTRIES " + COLS and b[8].startswith("ITEM: ENTRIES c_bat[1]")
+        intact = [l for l, t in zip(b[9:], types) if t > 0]
+        assert a[9:] == intact, name
+        assert a[:3] == b[:3] and a[4:8] == b[4:8] and int(a[3]) == len(intact)
+        # the broken beams bond/local lists have zero state
+        assert all(l.split()[2:] == ["0"] * 4 for l, t in zip(b[9:], types) if t < 0)
+        broken = max(broken, sum(1 for t in types if t < 0))
+    assert len(types) == js["counts"]["bonds"] - (js["loading_points"]["ties"]["left"]
+                                                 + js["loading_points"]["ties"]["right"])
+    assert broken > 5, "no broken beam in the dumps: the test does not exercise them"
+
+
+def test_integer_ids_are_exact(tmp_path):
+    """Atom IDs above 1e6 are written as integers (dump local of property/local prints
+    its values with %g: 1000001 -> 1e+06)."""
+    lines = ["big IDs", "", "3 atoms", "2 bonds", "1 atom types", "1 bond types", "",
+             "-40 60 xlo xhi", "-40 40 ylo yhi", "-0.5 0.5 zlo zhi", "", "Atoms # bpm/sphere", ""]
+    ids = [1000001, 1000002, 2345678]
+    for k, (i, x) in enumerate(zip(ids, (0.0, 10.0, 20.0))):
+        lines.append(f"{i} 1 1 2.0 1.0 {x} 0.0 0")
+    lines += ["", "Bonds", "", f"1 1 {ids[0]} {ids[1]}", f"2 1 {ids[1]} {ids[2]}", ""]
+    (tmp_path / "d.data").write_text("\n".join(lines))
+    deck = """units micro
+dimension 2
+boundary f f p
+atom_style bpm/sphere
+atom_modify map hash
+comm_modify vel yes
+read_data d.data
+bond_style timoshenko
+bond_coeff 1 1000.0 2.0 1.0
+fix g all gear
+run 0
+# the reference state is stored at the first run: stretch beam 1-2 by 0.1 afterwards
+set atom 1000001 x -0.1
+dump d all beam 1 b.dump atom1 atom2 type strain energy
+run 0
+"""
+    run_lmp(deck, tmp_path)
+    rows = (tmp_path / "b.dump").read_text().splitlines()[9:]
+    got = sorted((r.split()[0], r.split()[1], r.split()[2]) for r in rows)
+    assert got == [("1000001", "1000002", "1"), ("1000002", "2345678", "1")]
+    # beam 1-2 is stretched by 0.1 of 10 (strain 0.01): energy 0.5 EA/L (dL)^2 = 0.5*2000/10*0.01
+    r12 = [r.split() for r in rows if r.split()[0] == "1000001"][0]
+    assert float(r12[3]) == pytest.approx(0.01, rel=1e-9)
+    assert float(r12[4]) == pytest.approx(0.5 * 2000.0 / 10.0 * 0.1 ** 2, rel=1e-9)
+
+
+def test_requires_timoshenko(tmp_path):
+    (tmp_path / "d.data").write_text("x\n\n2 atoms\n1 bonds\n1 atom types\n1 bond types\n\n"
+                                     "-40 60 xlo xhi\n-40 40 ylo yhi\n-0.5 0.5 zlo zhi\n\n"
+                                     "Atoms # bpm/sphere\n\n1 1 1 2.0 1.0 0 0 0\n2 1 1 2.0 1.0 10 0 0\n\n"
+                                     "Bonds\n\n1 1 1 2\n")
+    res = run_lmp("units micro\ndimension 2\nboundary f f p\natom_style bpm/sphere\nread_data d.data\n"
+                  "bond_style harmonic\nbond_coeff 1 1.0 10.0\ndump d all beam 1 b.dump atom1 strain\nrun 0\n",
+                  tmp_path, check=False)
+    assert res.returncode == 1
+    assert any("Dump beam requires bond_style timoshenko" in e for e in res.errors()), res.text[-2000:]
