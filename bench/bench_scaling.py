@@ -23,6 +23,7 @@ log(N). Memory: LAMMPS' 'Per MPI rank memory allocation' and the max RSS of
 
     /usr/bin/python3 bench/bench_scaling.py [--sizes 1e3 1e4 1e5 1e6] [--repeat 3] [--quick]
                                             [--dump-breakdown] [--no-separate]
+                                            [--memory-check N]
 """
 import argparse
 import sys
@@ -47,7 +48,15 @@ def main():
                          "the beam dump, and all dumps with buffer yes (LAMMPS' default)")
     ap.add_argument("--no-separate", action="store_true",
                     help="do not run the former scene (fix viscous + viscous/sphere + enforce2d)")
+    ap.add_argument("--memory-check", type=float, metavar="N",
+                    help="only: max RSS of 10 steps of the scene with all dumps (at steps 0, 5, 10) and "
+                         "without, on a block of at least N nodes; added to bench_scaling.json")
+    ap.add_argument("--replot", action="store_true", help="only: redraw the PNG from bench_scaling.json")
     a = ap.parse_args()
+    if a.replot:
+        return plot(C.json.loads((C.RESULTS / "bench_scaling.json").read_text()))
+    if a.memory_check:
+        return memory_check(a.memory_check)
     if a.quick:
         C.use_quick_results()
         a.sizes, a.repeat, a.node_steps = [1e3, 1e4, 1e5], 1, 3e6
@@ -166,6 +175,16 @@ def main():
         C.log(f"RATIOS bench_scaling separate fixes: exponent {expo_sep:.3f} (fused {expo:.3f}); separate/fused "
               + ", ".join(f"N~{k}: {v['separate_over_fused']:.3f}" for k, v in sep.items()))
     C.save("bench_scaling", res)
+    plot(res)
+
+
+def plot(res):
+    """bench_scaling.png from the results (also: --replot from the JSON)."""
+    rows = res["rows"]
+    Ns = [r["nodes"] for r in rows]
+    expo = res["exponent"]
+    rss = [r["max_rss_mb"] for r in rows]
+    mem = [r["mem_mb"][2] for r in rows]
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -177,11 +196,30 @@ def main():
         ax[0].set_title(f"time/step ~ N^{expo:.3f}")
         ax[1].loglog(Ns, rss, "o-", label="max RSS")
         ax[1].loglog(Ns, mem, "s--", label="LAMMPS per-rank estimate")
-        ax[1].axhline(1024, color="r", lw=0.8, label="1 GB")
-        ax[1].set_xlabel("nodes N"); ax[1].set_ylabel("MB"); ax[1].legend()
+        ax[1].axhline(1e9 / 2**20, color="r", lw=0.8, label="1 GB (1e9 bytes)")
+        ax[1].set_xlabel("nodes N"); ax[1].set_ylabel("MiB (2^20 bytes)"); ax[1].legend()
         fig.tight_layout(); fig.savefig(C.RESULTS / "bench_scaling.png", dpi=100)
     except Exception as e:  # plotting is optional
         C.log(f"no plot: {e}")
+
+
+def memory_check(n):
+    """Max RSS at >= n nodes (the 1 GB target is for 10^6 nodes; the default block of
+    ~1e6 has 972 784), with all dumps and without."""
+    data, js = C.block(n)
+    N = js["counts"]["atoms"]
+    res = dict(nodes=N, beams=js["counts"]["bonds"], machine=C.machine_info())
+    for k, kw in {"all_dumps": dict(dump_every=5), "no_dumps": dict(dump_every=0)}.items():
+        r = C.run_lmp(C.scene_deck(data, js, 10, thermo=10, **kw), f"memcheck_{k}")
+        res[k] = dict(max_rss_mb=r.get("max_rss_mb"), max_rss_bytes=r.get("max_rss_mb") * 2**20,
+                      lammps_mem_mb=r.get("mem_mb"))
+    old = C.RESULTS / "bench_scaling.json"
+    full = C.json.loads(old.read_text()) if old.exists() else {}
+    full["memory_check"] = res
+    C.save("bench_scaling", full)
+    C.log(f"RATIOS bench_scaling memory check: N={N}: max RSS {res['all_dumps']['max_rss_bytes'] / 1e9:.3f} GB "
+          f"with all dumps ({res['all_dumps']['max_rss_mb']:.0f} MiB), {res['no_dumps']['max_rss_bytes'] / 1e9:.3f} GB "
+          f"without; target < 1 GB")
 
 
 if __name__ == "__main__":
