@@ -203,6 +203,10 @@ def main():
          "round-off (before and after the SIMD bond loop, fix gear's damp keyword and the reordered",
          "bonds of the specimen tool, 14 Dec 2026)",
          "none of their numbers below changed; the relaxed moduli moved in the fourth or fifth digit.",
+         "Since 15 Dec 2026 walls under axial compression do not rupture by bending (fix beam/break",
+         "`crush no`, the default; doc/paper_deviations.md): against the former criterion the",
+         "RT and TR peaks did not change (RT45: 0.189 -> 0.193 MPa), the crack counts and angles moved within the seed spread,",
+         "and the nail permeation grows its damage along T instead of crushing the contact zone.",
          "Every number below comes from the runs of this script; the default decks and parameters",
          "are those of `examples/common/tension.lmp` (Weibull m = 6, eps0 = 0.0055, p2 = 2,",
          "p1 = see the deck, peel area = mean wall cross-section, default 2.4 x 1.2 mm specimens).", ""]
@@ -277,11 +281,7 @@ def main():
         L += ["## Nail permeation (examples/nail)", "",
               "Paper: a growing circular object in the centre; crack growth mainly in the tangential direction.", "",
               "![nail](validation/nail_cracks.png)", "", nail_metrics.describe(nm), "",
-              "The walls fail where the disc sweeps over them (bending of the walls under contact,",
-              "i.e. crushing); hardly any crack leaves the contact zone, so the tangential crack growth",
-              "of the paper is not reproduced. In hand runs on 0.8 mm blocks (R up to 120 µm; K = 1e3,",
-              "rate 0.5 µm/µs or the defaults) the few walls broken outside the contact zone lay mostly",
-              "along R (14-22 % within 45° of T).", ""]
+              *nail_discussion(nm), ""]
     A = agg
     L += ["## Summary: the paper's observations and the measured numbers", "",
           "| observation (Wittel et al.) | measured (mean over the seeds) | reproduced? |", "|---|---|---|",
@@ -310,6 +310,19 @@ def main():
           "The paper's load-displacement figure is not in the source, so there is no number to compare with.", ""]
     a.out.write_text("\n".join(L) + "\n")
     print(f"validate.py: wrote {a.out} and {figdir}/")
+
+
+def nail_discussion(nm):
+    """What the nail numbers say (the text follows the measured numbers)."""
+    if nm.get("t_share", 0) > 0.6 and nm.get("n_outside", 0) > 20:
+        return [f"The damage leaves the contact zone ({nm['n_outside']} of {nm['n_broken']} broken walls lie",
+                f"outside it) and grows mainly along T: {100 * nm['t_share']:.0f} % of those within 45° of T,",
+                f"RMS extent T/R = {nm['anisotropy']:.2f}. It is a band of broken walls rather than a few",
+                "sharp cracks (picture). With bending rupture also under axial compression (`fix beam/break",
+                "... crush yes`, the criterion before 15 Dec 2026) the disc crushed the walls it swept over",
+                "instead: 583 broken walls, 8 outside the contact zone, no tangential growth."]
+    return ["The walls fail where the disc sweeps over them (crushing); hardly any crack leaves the",
+            "contact zone, so the tangential crack growth of the paper is not reproduced."]
 
 
 if __name__ == "__main__":

@@ -59,6 +59,7 @@ struct Res {
 };
 struct Thr {
   double inv_eps, inv_rot, peel_coef;
+  bool crush;
 };
 
 // One beam: kinematics and loads. EXACT: angles by atan2 (any rotation), else by the
@@ -100,7 +101,7 @@ inline __attribute__((always_inline)) Res beam_one(const In &b, const Thr &th, d
   r.tj = -Mj;
   r.e = 0.5 * (b.ka * u * u + b.kb * (phi_i * phi_i + phi_j * phi_j)) + b.kc * phi_i * phi_j;
   if (CHECK) {
-    const double rm = rupture_measure_inv(u / b.L, phi_i, phi_j, th.inv_eps, th.inv_rot);
+    const double rm = rupture_measure_inv(u / b.L, phi_i, phi_j, th.inv_eps, th.inv_rot, th.crush);
     double hit = rm >= 1.0 ? 2.0 : 0.0;
     if (PEEL) {    // peel force >= peel_coef eps_d
       const double dt = dx * tx + dy * ty, ft = r.fx * tx + r.fy * ty;
@@ -140,6 +141,7 @@ inline __attribute__((always_inline)) void batch_loop(const Ptrs &p, const BeamB
                *__restrict RJS = p.rjs;
   const double *__restrict IE = c.inv_eps;
   const double inv_p2 = c.inv_p2, peel_coef = c.peel_coef;
+  const bool crush = c.crush != 0;
   double *__restrict FX = p.fx, *__restrict FY = p.fy, *__restrict TI = p.ti, *__restrict TJ = p.tj,
          *__restrict E = p.e, *__restrict FL = p.flag;
   const double tx = c.tx, ty = c.ty;
@@ -152,7 +154,7 @@ inline __attribute__((always_inline)) void batch_loop(const Ptrs &p, const BeamB
                qj0 * qj0 - qj3 * qj3, 2.0 * qj0 * qj3, qj0 * qj0 + qj3 * qj3,
                RIC[n], RIS[n], RJC[n], RJS[n], L[n], KA[n], KB[n], KC[n]};
     const double ie = CHECK ? IE[n] : 0.0;
-    const Thr th{ie, ie * inv_p2, peel_coef};
+    const Thr th{ie, ie * inv_p2, peel_coef, crush};
     const Res r = beam_one<false, CHECK, PEEL>(b, th, tx, ty);
     FX[n] = r.fx;
     FY[n] = r.fy;
@@ -188,7 +190,7 @@ double exact_one(const Ptrs &p, const BeamBatchCheck &c, int n, int mode)
 {
   const In b = gather(p, n);
   const double ie = c.inv_eps ? c.inv_eps[n] : 0.0;
-  const Thr th{ie, ie * c.inv_p2, c.peel_coef};
+  const Thr th{ie, ie * c.inv_p2, c.peel_coef, c.crush != 0};
   Res r;
   if (!(mode & 2)) r = beam_one<true, false, false>(b, th, c.tx, c.ty);
   else if (!(mode & 4)) r = beam_one<true, true, false>(b, th, c.tx, c.ty);

@@ -52,6 +52,7 @@ struct BeamBatchCheck {
   int peel = 0;               // evaluate peeling
   double peel_coef = 0.0;     // p1 A / eps0 (> 0)
   double tx = 1.0, ty = 0.0;  // ring tangent
+  int crush = 0;              // bending also ruptures walls under axial compression
 };
 
 // Per-beam results of beams first..last-1 of the batch, at index n - first.

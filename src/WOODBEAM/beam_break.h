@@ -41,21 +41,26 @@ inline double weibull_cdf(double e, double m, double e0)
   return e > 0.0 ? -std::expm1(-std::pow(e / e0, m)) : 0.0;
 }
 
-// Cell-wall rupture measure (Herrmann-type beam criterion):
+// Cell-wall rupture measure (Herrmann-type beam criterion), "tension plus bending":
 //   (eps+/eps_d)^2 + max(|phi_i|, |phi_j|) / (p2 eps_d),   breaks at >= 1.
-// Only tension counts (eps+ = max(eps, 0)); p2 weighs bending against tension.
+// Only tension counts (eps+ = max(eps, 0)); p2 weighs bending against tension. A wall
+// under axial compression (eps < 0) does not break by bending unless crush is set:
+// bending under compression is cell-wall collapse (crushing), which the model leaves
+// out (the paper defers compressive failure to a follow-up; doc/paper_deviations.md).
 // The hot loop uses the form with inv_eps = 1/eps_d, inv_rot = 1/(p2 eps_d).
 inline double rupture_measure_inv(double strain, double phi_i, double phi_j, double inv_eps,
-                                  double inv_rot)
+                                  double inv_rot, bool crush)
 {
   const double et = strain > 0.0 ? strain * inv_eps : 0.0;
   const double ai = std::fabs(phi_i), aj = std::fabs(phi_j);
-  return et * et + (ai > aj ? ai : aj) * inv_rot;
+  const double bend = (ai > aj ? ai : aj) * inv_rot;
+  return et * et + ((crush || strain >= 0.0) ? bend : 0.0);
 }
 
-inline double rupture_measure(double strain, double phi_i, double phi_j, double eps_d, double p2)
+inline double rupture_measure(double strain, double phi_i, double phi_j, double eps_d, double p2,
+                              bool crush)
 {
-  return rupture_measure_inv(strain, phi_i, phi_j, 1.0 / eps_d, 1.0 / (p2 * eps_d));
+  return rupture_measure_inv(strain, phi_i, phi_j, 1.0 / eps_d, 1.0 / (p2 * eps_d), crush);
 }
 
 // Peeling (fibre debonding) measure: the force with which the beam pulls its

@@ -27,7 +27,7 @@ using namespace WoodBeam;
 
 FixBeamBreak::FixBeamBreak(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), m_weibull(0.0), eps0(0.0), p2(1.0), seed(0), peel_flag(0), p1(0.0),
-    peel_area(0.0), ring_angle(0.0), tx(1.0), ty(0.0), bond(nullptr), nrupture(0.0), npeel(0.0),
+    peel_area(0.0), ring_angle(0.0), tx(1.0), ty(0.0), crush(0), bond(nullptr), nrupture(0.0), npeel(0.0),
     energy_released(0.0), thresh_stamp(-1), due(0), damage(nullptr), count(nullptr), maxcount(0)
 {
   int have_weibull = 0;
@@ -62,6 +62,10 @@ FixBeamBreak::FixBeamBreak(LAMMPS *_lmp, int narg, char **arg) :
       ty = sin(ring_angle * MathConst::MY_PI / 180.0);
       peel_flag = 1;
       iarg += 4;
+    } else if (strcmp(arg[iarg], "crush") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix beam/break crush", error);
+      crush = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "nevery") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix beam/break nevery", error);
       nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -146,7 +150,8 @@ void FixBeamBreak::pre_force(int /*vflag*/)
   if (thresh_stamp != neighbor->lastcall || (int) inv_eps.size() != neighbor->nbondlist)
     build_thresholds();
   bond->check.active = 1;
-  bond->check.criteria = BeamBatchCheck{inv_eps.data(), 1.0 / p2, peel_flag, p1 * peel_area / eps0, tx, ty};
+  bond->check.criteria =
+      BeamBatchCheck{inv_eps.data(), 1.0 / p2, peel_flag, p1 * peel_area / eps0, tx, ty, crush};
 }
 
 void FixBeamBreak::build_thresholds()
@@ -187,7 +192,8 @@ void FixBeamBreak::post_force(int /*vflag*/)
     int mech = PEEL;
     // the bending threshold as the force loop forms it (inv_eps * (1/p2)): same decision
     const BeamBatchCheck &c = bond->check.criteria;
-    double measure = rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_eps[n] * c.inv_p2);
+    double measure =
+        rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_eps[n] * c.inv_p2, c.crush != 0);
     if (measure >= 1.0) {
       mech = RUPTURE;
     } else {

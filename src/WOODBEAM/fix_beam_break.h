@@ -49,6 +49,7 @@ class FixBeamBreak : public Fix {
   int seed;
   int peel_flag;
   double p1, peel_area, ring_angle, tx, ty;
+  int crush;    // 1: bending also ruptures walls under axial compression
   class BondTimoshenko *bond;
 
   // cumulative counts (global, identical on all ranks) and released energy

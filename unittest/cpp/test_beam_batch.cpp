@@ -166,17 +166,20 @@ TEST(BeamBatch, BreakingCriteriaFlagTheSameBeams)
       inv_eps[n] = (n % 11 == 0) ? 0.0 : (n % 7 == 0) ? 1.0 : 1.0 / eps_d;
       inv_rot[n] = inv_eps[n] * inv_p2;
     }
-    for (const bool with_peel : {false, true}) {
-      BeamBatchCheck chk{inv_eps.data(), inv_p2, with_peel ? 1 : 0, coef, tx, ty};
+    for (const int mode : {0, 1, 2}) {    // no peel, peel, peel + crush
+      const bool with_peel = mode > 0, crush = mode == 2;
+      BeamBatchCheck chk{inv_eps.data(), inv_p2, with_peel ? 1 : 0, coef, tx, ty, crush ? 1 : 0};
       BeamBatchOut out;
       beam_batch_forces(s.batch, 0, s.batch.size(), s.x.data(), s.q.data(), false, &chk, out);
       std::vector<char> hit(nb, 0);
       for (int n : out.hits) hit[n] = 1;
-      int nrupt = 0, npeel = 0, nhit = 0;
+      int nrupt = 0, npeel = 0, nhit = 0, ncrush = 0;
       for (int n = 0; n < nb; n++) {
         const BeamState b = reference_state(s, n);
         const BeamForces f = beam_forces(b);
-        const double rm = rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_rot[n]);
+        const double rm = rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_rot[n], crush);
+        // beams that only the crush option breaks: compressed and bent past the threshold
+        ncrush += b.strain < 0.0 && rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_rot[n], true) >= 1.0;
         const double pm = inv_eps[n] > 0.0 ? peel_measure(f.fix, f.fiy, b.ex, b.ey, tx, ty) / (coef / inv_eps[n]) : 0.0;
         if (std::fabs(rm - 1.0) < 1e-9 || std::fabs(pm - 1.0) < 1e-9) continue;    // ties
         const bool expect = rm >= 1.0 || (with_peel && pm >= 1.0);
@@ -189,6 +192,7 @@ TEST(BeamBatch, BreakingCriteriaFlagTheSameBeams)
       EXPECT_GT(nrupt, 20);
       EXPECT_LT(nhit, nb - 20);
       if (with_peel) EXPECT_GT(npeel, 20);
+      EXPECT_GT(ncrush, 20);    // crush on and off differ for many beams of the scene
     }
   }
 }

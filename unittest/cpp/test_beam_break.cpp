@@ -73,15 +73,28 @@ TEST(BeamBreak, RuptureInteractionCurve)
 {
   const double ed = 0.004, p2 = 2.0;
   // pure tension, pure bending and points of the curve (e/ed)^2 + phi/(p2 ed) = 1
-  EXPECT_DOUBLE_EQ(rupture_measure(ed, 0.0, 0.0, ed, p2), 1.0);
-  EXPECT_DOUBLE_EQ(rupture_measure(0.0, 0.0, -p2 * ed, ed, p2), 1.0);
+  EXPECT_DOUBLE_EQ(rupture_measure(ed, 0.0, 0.0, ed, p2, false), 1.0);
+  EXPECT_DOUBLE_EQ(rupture_measure(0.0, 0.0, -p2 * ed, ed, p2, false), 1.0);
   for (double f : {0.1, 0.5, 0.9}) {
     const double e = std::sqrt(f) * ed, phi = (1.0 - f) * p2 * ed;
-    EXPECT_NEAR(rupture_measure(e, phi, 0.3 * phi, ed, p2), 1.0, 1e-14);
-    EXPECT_NEAR(rupture_measure(e, -0.2 * phi, -phi, ed, p2), 1.0, 1e-14);
+    EXPECT_NEAR(rupture_measure(e, phi, 0.3 * phi, ed, p2, false), 1.0, 1e-14);
+    EXPECT_NEAR(rupture_measure(e, -0.2 * phi, -phi, ed, p2, false), 1.0, 1e-14);
   }
   // compression does not count
-  EXPECT_DOUBLE_EQ(rupture_measure(-0.5, 0.0, 0.0, ed, p2), 0.0);
+  EXPECT_DOUBLE_EQ(rupture_measure(-0.5, 0.0, 0.0, ed, p2, false), 0.0);
+  EXPECT_DOUBLE_EQ(rupture_measure(-0.5, 0.0, 0.0, ed, p2, true), 0.0);
+}
+
+TEST(BeamBreak, BendingUnderCompressionBreaksOnlyWithCrush)
+{
+  const double ed = 0.004, p2 = 2.0, phi = 3.0 * p2 * ed;
+  // a wall bent three times past its threshold: breaks in tension or at zero strain ...
+  EXPECT_DOUBLE_EQ(rupture_measure(0.0, phi, 0.0, ed, p2, false), 3.0);
+  EXPECT_DOUBLE_EQ(rupture_measure(1e-9, 0.0, -phi, ed, p2, false), 3.0 + 1e-18 / (ed * ed));
+  // ... not under axial compression (cell-wall collapse is not a rupture) unless crush
+  EXPECT_DOUBLE_EQ(rupture_measure(-1e-9, phi, 0.0, ed, p2, false), 0.0);
+  EXPECT_DOUBLE_EQ(rupture_measure(-1e-9, phi, 0.0, ed, p2, true), 3.0);
+  EXPECT_DOUBLE_EQ(rupture_measure(-0.1, 0.0, phi, ed, p2, true), 3.0);
 }
 
 TEST(BeamBreak, PeelMeasureIsTheTangentialPull)

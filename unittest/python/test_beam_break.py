@@ -135,6 +135,36 @@ run 100
     assert ev[0][11] >= 1.0 and (expected - 1) * dphi / (p2 * eps_d) < 1.0
 
 
+@pytest.mark.parametrize("crush", ["no", "yes"])
+def test_bending_under_compression_breaks_only_with_crush(lmp, crush):
+    """The beam is compressed (strain -1e-3) and node 2 turned in place as above: by
+    default a wall under axial compression does not rupture by bending (cell collapse
+    is not a rupture); with crush yes it breaks at the pure-bending threshold."""
+    write_two(lmp.dir)
+    p2, period = 2.0, 20.0
+    script = head() + f"""
+fix br pair beam/break weibull {M_WB} {EPS0} {SEED} p2 {p2} crush {crush}
+run 0
+set atom 1 x 0.01
+fix rot a2 move rotate {L} 0 0 0 0 1 {period}
+dump d all local 1 dump.events f_br[*]
+dump_modify d format float %.17g
+thermo_style custom step f_br[1]
+run 100
+"""
+    res = lmp(script)
+    ev = events(res)
+    dphi = 2 * math.pi * 1e-3 / period
+    eps_d = threshold(1, 2)
+    assert 100 * dphi > 2.5 * p2 * eps_d    # the rotation goes well past the threshold
+    if crush == "no":
+        assert ev == []
+        assert res.thermo()["f_br[1]"][-1] == 0
+    else:
+        assert len(ev) == 1 and ev[0][0] == math.ceil(p2 * eps_d / dphi - 1e-9)
+        assert ev[0][7] == pytest.approx(-1e-3, rel=1e-9)
+
+
 @pytest.mark.parametrize("gamma_deg", [15.0, 45.0, 75.0])
 def test_combined_loading_follows_interaction_curve(lmp, gamma_deg):
     """Pull node 2 at an angle gamma with both nodes' rotations held: the beam
@@ -248,6 +278,8 @@ write_dump all custom d2.atoms id f_br modify sort id format float %.6g
     ("weibull 6 0.0055 1 p2 0", "p2 must be > 0"),
     ("weibull 6 0.0055 1 peel -1 1 0", "peel stress p1 must be > 0"),
     ("weibull 6 0.0055 1 bogus 1", "Unknown fix beam/break keyword: bogus"),
+    ("weibull 6 0.0055 1 crush maybe", "Expected boolean parameter instead of 'maybe'"),
+    ("weibull 6 0.0055 1 crush", "Illegal fix beam/break crush command: missing argument"),
 ])
 def test_bad_arguments(lmp, args, msg):
     write_two(lmp.dir)

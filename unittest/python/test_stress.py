@@ -349,7 +349,7 @@ def test_restart_mid_fracture_continues_identically(lmp, specs):
     lp = spec[1]["loading_points"]
     pull = PULL.format(left=lp["left_id"], right=lp["right_id"])
     base = head(spec, boundary="s s p", ghost=130.0) + pull
-    n, m = 3000, 3000
+    n, m = 1000, 2000    # beams break from step ~500 to ~2750
     r1 = lmp(base + f"""velocity right set 2.0 0.0 0.0
 timestep 0.0008
 run {n}
