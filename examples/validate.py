@@ -45,8 +45,8 @@ PAPER = {
 
 # Sweep of the debonding stress p1 (and one p2) on RT and TR, first seed: regenerated
 # by this script (--skip-calibration leaves the section out). (p1 in 1e3 Pa, p2)
-SWEEP = [(20.0e3, 2.0), (10.0e3, 2.0), (5.0e3, 2.0), (4.0e3, 2.0), (3.0e3, 2.0), (5.0e3, 3.0)]
-DEFAULT_P = (5.0e3, 2.0)    # the decks' defaults (examples/common/tension.lmp)
+SWEEP = [(10.0e3, 2.0), (5.0e3, 2.0), (4.5e3, 2.0), (4.0e3, 2.0), (3.5e3, 2.0), (3.0e3, 2.0), (4.0e3, 3.0)]
+DEFAULT_P = (4.0e3, 2.0)    # the decks' defaults (examples/common/tension.lmp)
 
 def commit():
     try:
@@ -169,18 +169,19 @@ def main():
     if not a.skip_moduli:
         extra.append("moduli")
     if not a.skip_nail and (EX / "nail" / "in.nail").is_file():
-        extra.append("nail")
+        extra += ["nail", "nail_crush"]    # the second: bending rupture also in compression
 
     def other(name):
         d = ex / name
-        done = {"moduli": d / "out" / "moduli.md", "nail": d / "out" / "cracks.final.dump"}[name]
+        src, args = (("nail", ["-var", "crush", "yes"]) if name == "nail_crush" else (name, []))
+        done = d / "out" / ("moduli.md" if name == "moduli" else "cracks.final.dump")
         if a.reuse and done.is_file():
             return d
         if d.exists():
             shutil.rmtree(d)
-        shutil.copytree(EX / name, d, ignore=shutil.ignore_patterns("out", "*.data", "*.json", "*.vars",
-                                                                    "run.txt", "log.lammps", "__pycache__"))
-        return run(d, f"in.{name}")
+        shutil.copytree(EX / src, d, ignore=shutil.ignore_patterns("out", "*.data", "*.json", "*.vars",
+                                                                   "run.txt", "log.lammps", "__pycache__"))
+        return run(d, f"in.{src}", args)
 
     sweep = [] if a.skip_calibration else [(c, p) for p in SWEEP for c in ("rt", "tr") if p != DEFAULT_P]
     with ThreadPoolExecutor(a.jobs) as pool:
@@ -207,6 +208,8 @@ def main():
          "`crush no`, the default; doc/paper_deviations.md): against the former criterion the",
          "RT and TR peaks did not change (RT45: 0.189 -> 0.193 MPa), the crack counts and angles moved within the seed spread,",
          "and the nail permeation grows its damage along T instead of crushing the contact zone.",
+         "Since then the peel load is the wall's axial pull along T (shear left out) and p1 = 4 MPa",
+         "(was 5 MPa with the full force): TR peeling now dominates, TR peaks fell (below).",
          "Every number below comes from the runs of this script; the default decks and parameters",
          "are those of `examples/common/tension.lmp` (Weibull m = 6, eps0 = 0.0055, p2 = 2,",
          "p1 = see the deck, peel area = mean wall cross-section, default 2.4 x 1.2 mm specimens).", ""]
@@ -224,11 +227,14 @@ def main():
           "All ruptures in all three configurations are bending failures (at failure the tension",
           "term (eps/eps_d)^2 is ~1e-3 of the criterion, phi/eps_d = p2), so p2 shifts rupture against",
           "peeling in every configuration alike; p1 is the lever. Lowering p1 raises peeling in TR",
-          "(the h walls along T are pulled along the ring tangent), but at 4 MPa the RT crack peels",
-          "as well and leaves the ring direction (table). p1 = 5 MPa (default of all decks) is the",
-          "lowest value of the sweep that keeps RT rupture-dominated with its crack along the ring;",
-          "TR then has 3x the peel share of RT, but peeling does not dominate TR (see the open",
-          "points). Raising p2 (bending strength) at p1 = 5 MPa moves RT towards peeling too."]
+          "(the h walls along T are pulled along the ring tangent) and, below the chosen value, in RT,",
+          "whose crack then leaves the ring direction (table). p1 = 4 MPa (default of all decks) is",
+          "the value of the sweep where TR peels more than it ruptures while RT stays",
+          "rupture-dominated with its crack along the rings. The peel load is the wall's axial pull",
+          "along T (N |e.t|): with the wall's full force (shear included; until 15 Dec 2026) the bent",
+          "radial walls near an RT crack tip peeled as well, and no p1 gave a TR peel share above",
+          "0.41 with the RT crack along the rings (then p1 = 5 MPa; doc/paper_deviations.md).",
+          "Raising p2 (bending strength) moves RT towards peeling too."]
     if sweep:
         cres = {k: tension_result(d, k[0]) for k, d in cdirs.items()}
         for c in ("rt", "tr"):
@@ -277,11 +283,12 @@ def main():
         sys.path.insert(0, str(EX / "nail"))
         import nail_metrics
         nm = nail_metrics.metrics(odirs["nail"])
+        nm_crush = nail_metrics.metrics(odirs["nail_crush"])
         shutil.copy(odirs["nail"] / "out" / "nail_cracks.png", figdir / "nail_cracks.png")
         L += ["## Nail permeation (examples/nail)", "",
               "Paper: a growing circular object in the centre; crack growth mainly in the tangential direction.", "",
               "![nail](validation/nail_cracks.png)", "", nail_metrics.describe(nm), "",
-              *nail_discussion(nm), ""]
+              *nail_discussion(nm, nm_crush), ""]
     A = agg
     L += ["## Summary: the paper's observations and the measured numbers", "",
           "| observation (Wittel et al.) | measured (mean over the seeds) | reproduced? |", "|---|---|---|",
@@ -305,24 +312,28 @@ def main():
         L.append(f"| nail: cracks mainly tangential | {100 * nm.get('t_share', np.nan):.0f} % of the "
                  f"{nm.get('n_outside', 0)} broken walls outside the contact zone within 45° of T | "
                  f"{'yes' if nm.get('t_share', 0) > 0.6 and nm.get('n_outside', 0) > 20 else 'no'} |")
-    L += ["", "Peak loads: RT > TR > RT45 "
-          f"({A['rt']['peak_MPa']:.3f}, {A['tr']['peak_MPa']:.3f}, {A['rt45']['peak_MPa']:.3f} MPa nominal). "
+    order = sorted(CFGS, key=lambda c: -A[c]["peak_MPa"])
+    L += ["", "Peak loads (mean nominal stress): " + " > ".join(f"{c.upper()} {A[c]['peak_MPa']:.3f}" for c in order)
+          + " MPa (differences smaller than the seed spread above are not significant). "
           "The paper's load-displacement figure is not in the source, so there is no number to compare with.", ""]
     a.out.write_text("\n".join(L) + "\n")
     print(f"validate.py: wrote {a.out} and {figdir}/")
 
 
-def nail_discussion(nm):
-    """What the nail numbers say (the text follows the measured numbers)."""
+def nail_discussion(nm, nc):
+    """What the nail numbers say (the text follows the measured numbers); nc: the same
+    deck with `-var crush yes` (bending rupture also under axial compression)."""
+    crush = (f"The same deck with `-var crush yes` (bending also ruptures walls under axial compression,",
+             f"the criterion before 15 Dec 2026): {nc['n_broken']} broken walls, {nc['n_outside']} outside the",
+             f"contact zone ({100 * nc['t_share']:.0f} % of those within 45° of T, RMS extent T/R = "
+             f"{nc['anisotropy']:.2f}).")
     if nm.get("t_share", 0) > 0.6 and nm.get("n_outside", 0) > 20:
         return [f"The damage leaves the contact zone ({nm['n_outside']} of {nm['n_broken']} broken walls lie",
                 f"outside it) and grows mainly along T: {100 * nm['t_share']:.0f} % of those within 45° of T,",
                 f"RMS extent T/R = {nm['anisotropy']:.2f}. It is a band of broken walls rather than a few",
-                "sharp cracks (picture). With bending rupture also under axial compression (`fix beam/break",
-                "... crush yes`, the criterion before 15 Dec 2026) the disc crushed the walls it swept over",
-                "instead: 583 broken walls, 8 outside the contact zone, no tangential growth."]
+                "sharp cracks (picture).", *crush]
     return ["The walls fail where the disc sweeps over them (crushing); hardly any crack leaves the",
-            "contact zone, so the tangential crack growth of the paper is not reproduced."]
+            "contact zone, so the tangential crack growth of the paper is not reproduced.", *crush]
 
 
 if __name__ == "__main__":

@@ -103,9 +103,9 @@ inline __attribute__((always_inline)) Res beam_one(const In &b, const Thr &th, d
   if (CHECK) {
     const double rm = rupture_measure_inv(u / b.L, phi_i, phi_j, th.inv_eps, th.inv_rot, th.crush);
     double hit = rm >= 1.0 ? 2.0 : 0.0;
-    if (PEEL) {    // peel force >= peel_coef eps_d
-      const double dt = dx * tx + dy * ty, ft = r.fx * tx + r.fy * ty;
-      hit = ((dt < 0.0 ? -ft : ft) * th.inv_eps >= th.peel_coef) ? 2.0 : hit;
+    if (PEEL) {    // peel_measure N |e.t| = a |d.t| >= peel_coef eps_d
+      const double pull = a * std::fabs(dx * tx + dy * ty);
+      hit = (pull * th.inv_eps >= th.peel_coef) ? 2.0 : hit;
     }
     r.flag += hit;
   }

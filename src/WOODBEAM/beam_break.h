@@ -63,15 +63,14 @@ inline double rupture_measure(double strain, double phi_i, double phi_j, double 
   return rupture_measure_inv(strain, phi_i, phi_j, 1.0 / eps_d, 1.0 / (p2 * eps_d), crush);
 }
 
-// Peeling (fibre debonding) measure: the force with which the beam pulls its
-// nodes apart along the ring tangent t = (tx, ty):  s (F_i . t), with F_i the
-// beam's force on node i, e the unit chord i->j and s = sign(e . t) (s = 1 for
-// a beam perpendicular to t). Both ends give the same value.
-inline double peel_measure(double fix, double fiy, double ex, double ey, double tx, double ty)
+// Peeling (fibre debonding) measure: the axial pull with which the wall draws its
+// nodes apart along the ring tangent t = (tx, ty):  N |e . t|, with N the axial
+// force (tension > 0) and e the unit chord. The shear force, the transverse
+// resultant of the wall's bending moments, is left out: bending is the rupture
+// criterion's load (doc/paper_deviations.md). Negative in compression.
+inline double peel_measure(double N, double ex, double ey, double tx, double ty)
 {
-  const double et = ex * tx + ey * ty;
-  const double ft = fix * tx + fiy * ty;
-  return et < 0.0 ? -ft : ft;
+  return N * std::fabs(ex * tx + ey * ty);
 }
 
 }    // namespace WoodBeam

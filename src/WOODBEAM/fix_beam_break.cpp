@@ -197,8 +197,7 @@ void FixBeamBreak::post_force(int /*vflag*/)
     if (measure >= 1.0) {
       mech = RUPTURE;
     } else {
-      const BeamForces f = beam_forces(b);
-      measure = peel_measure(f.fix, f.fiy, b.ex, b.ey, tx, ty);
+      measure = peel_measure(b.N, b.ex, b.ey, tx, ty);
     }
     // with newton_bond off a beam between two ranks is broken by both: record it once
     if (newton_bond || i1 < nlocal) {

@@ -180,7 +180,7 @@ TEST(BeamBatch, BreakingCriteriaFlagTheSameBeams)
         const double rm = rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_rot[n], crush);
         // beams that only the crush option breaks: compressed and bent past the threshold
         ncrush += b.strain < 0.0 && rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_rot[n], true) >= 1.0;
-        const double pm = inv_eps[n] > 0.0 ? peel_measure(f.fix, f.fiy, b.ex, b.ey, tx, ty) / (coef / inv_eps[n]) : 0.0;
+        const double pm = inv_eps[n] > 0.0 ? peel_measure(b.N, b.ex, b.ey, tx, ty) / (coef / inv_eps[n]) : 0.0;
         if (std::fabs(rm - 1.0) < 1e-9 || std::fabs(pm - 1.0) < 1e-9) continue;    // ties
         const bool expect = rm >= 1.0 || (with_peel && pm >= 1.0);
         EXPECT_EQ(hit[n] != 0, expect) << "beam " << n << " rm " << rm << " pm " << pm;

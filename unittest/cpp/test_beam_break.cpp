@@ -97,17 +97,20 @@ TEST(BeamBreak, BendingUnderCompressionBreaksOnlyWithCrush)
   EXPECT_DOUBLE_EQ(rupture_measure(-0.1, 0.0, phi, ed, p2, true), 3.0);
 }
 
-TEST(BeamBreak, PeelMeasureIsTheTangentialPull)
+TEST(BeamBreak, PeelMeasureIsTheAxialPullAlongT)
 {
-  // beam along t in tension N: force on i points to j
-  EXPECT_DOUBLE_EQ(peel_measure(3.0, 0.0, 1.0, 0.0, 1.0, 0.0), 3.0);
-  // same beam seen from the other end (chord reversed, force reversed)
-  EXPECT_DOUBLE_EQ(peel_measure(-3.0, 0.0, -1.0, 0.0, 1.0, 0.0), 3.0);
+  // wall along t in tension N = 3
+  EXPECT_DOUBLE_EQ(peel_measure(3.0, 1.0, 0.0, 1.0, 0.0), 3.0);
+  // the same wall seen from the other end (chord reversed): the same pull
+  EXPECT_DOUBLE_EQ(peel_measure(3.0, -1.0, 0.0, 1.0, 0.0), 3.0);
   // compression along t: negative, never peels
-  EXPECT_DOUBLE_EQ(peel_measure(-3.0, 0.0, 1.0, 0.0, 1.0, 0.0), -3.0);
-  // force perpendicular to t: no pull
-  EXPECT_DOUBLE_EQ(peel_measure(0.0, 2.0, 1.0, 0.0, 1.0, 0.0), 0.0);
-  // inclined beam at 30 deg to t in tension N: pull = N cos 30
+  EXPECT_DOUBLE_EQ(peel_measure(-3.0, 1.0, 0.0, 1.0, 0.0), -3.0);
+  // wall perpendicular to t: no pull, whatever its tension
+  EXPECT_DOUBLE_EQ(peel_measure(5.0, 0.0, 1.0, 1.0, 0.0), 0.0);
+  // inclined wall at 30 deg to t in tension N: pull = N cos 30, for both chord senses
   const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
-  EXPECT_NEAR(peel_measure(2.0 * c, 2.0 * s, c, s, 1.0, 0.0), 2.0 * c, 1e-15);
+  EXPECT_NEAR(peel_measure(2.0, c, s, 1.0, 0.0), 2.0 * c, 1e-15);
+  EXPECT_NEAR(peel_measure(2.0, -c, -s, 1.0, 0.0), 2.0 * c, 1e-15);
+  // t at an angle: only the projection of the chord on t counts
+  EXPECT_NEAR(peel_measure(2.0, 1.0, 0.0, c, s), 2.0 * c, 1e-15);
 }
