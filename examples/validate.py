@@ -119,6 +119,7 @@ def tension_result(d, cfg):
     cr = crack_metrics.read_cracks(d / "out" / "cracks.final.dump")
     m = crack_metrics.metrics(cr, meta["ring_tangent_angle_deg"])
     m.update(crack_metrics.wall_families(cr, d / f"{spec}.data", meta["ring_tangent_angle_deg"]))
+    m["phases"] = crack_metrics.growth_phases(cr, meta["ring_tangent_angle_deg"])
     return dict(ld=ld, peak_nN=float(ld["load_nN"][ip]), peak_MPa=float(ld["stress_MPa"][ip]),
                 disp_peak_um=float(ld["disp_um"][ip]), final_ratio=float(ld["load_nN"][-1] / ld["load_nN"][ip]),
                 **m)
@@ -248,7 +249,10 @@ def main():
           "Mean ± sample standard deviation over the seeds (number of runs in brackets).",
           "Main crack = largest cluster of broken-beam midpoints (links < 45 µm); angles of its",
           "principal axis, folded to [0°, 90°]; tortuosity = length of the binned crack path / its",
-          "end-to-end length (1 = straight); peel share = peels / all broken beams.", "",
+          "end-to-end length (1 = straight); peel share = peels / all broken beams. Growth phases:",
+          "the main crack's walls in breaking order, split in thirds (early, middle, late); each wall",
+          "is radial or along the rings when the crack around it (75 µm) lies within 30° of R or T",
+          "(`crack_metrics.growth_phases`).", "",
           "| config | peak stress (MPa) | disp. at peak (µm) | ruptures | peels | peel share | "
           "crack angle to load (°) | crack angle to rings (°) | tortuosity |",
           "|---|---|---|---|---|---|---|---|---|"]
@@ -276,7 +280,9 @@ def main():
               "Per seed: " + "; ".join(
                   f"seed {s}: peak {r['peak_MPa']:.3f} MPa, {r['n_rupture']} ruptures, {r['n_peel']} peels, "
                   f"angle to load {r.get('angle_load_deg', np.nan):.0f}°, to rings {r.get('angle_ring_deg', np.nan):.0f}°, "
-                  f"tortuosity {r.get('tortuosity', np.nan):.2f}, final/peak load {r['final_ratio']:.2f}"
+                  f"tortuosity {r.get('tortuosity', np.nan):.2f}, final/peak load {r['final_ratio']:.2f}, "
+                  "growth phases radial / along rings " + ", ".join(
+                      f"{p['radial']:.2f} / {p['along_rings']:.2f}" for p in r.get("phases", []))
                   for s, r in zip(a.seeds, rs)) + ".", ""]
     nm = {}
     if "nail" in odirs:
@@ -305,9 +311,9 @@ def main():
           f"{'yes' if A['tr']['peel_share'] > 0.5 else 'no: more peeling than RT, but not dominant'} |",
           f"| RT45: mix of rupture and peeling | peel share {A['rt45']['peel_share']:.2f} | "
           f"{'yes' if 0.1 < A['rt45']['peel_share'] < 0.9 else 'no'} |",
-          f"| RT45: radial start, deflection along the rings (zig-zag) | crack {A['rt45']['angle_ring_deg']:.0f}° "
-          "from the rings on average (0° = along the rings, 90° = radial), spread over the seeds above | "
-          "partly: segments along the rings and radial segments, see the picture |"]
+          f"| RT45: radial start, deflection along the rings, sudden radial failure (zig-zag) | "
+          f"main crack in breaking order, share radial / along the rings: {zigzag_cells(results['rt45'])} | "
+          f"{zigzag_verdict(results['rt45'])} |"]
     if "nail" in odirs:
         L.append(f"| nail: cracks mainly tangential | {100 * nm.get('t_share', np.nan):.0f} % of the "
                  f"{nm.get('n_outside', 0)} broken walls outside the contact zone within 45° of T | "
@@ -318,6 +324,31 @@ def main():
           "The paper's load-displacement figure is not in the source, so there is no number to compare with.", ""]
     a.out.write_text("\n".join(L) + "\n")
     print(f"validate.py: wrote {a.out} and {figdir}/")
+
+
+def zigzag_phases(rs):
+    """Mean over the seeds of the (radial, along-ring) shares of each growth phase."""
+    ph = [r["phases"] for r in rs.values() if r.get("phases")]
+    return [(np.mean([p[k]["radial"] for p in ph]), np.mean([p[k]["along_rings"] for p in ph]))
+            for k in range(len(ph[0]))] if ph else []
+
+
+def zigzag_cells(rs):
+    names = ("early", "middle", "late")
+    return ", ".join(f"{n} {r:.2f} / {t:.2f}" for n, (r, t) in zip(names, zigzag_phases(rs))) + " (mean over the seeds)"
+
+
+def zigzag_verdict(rs):
+    """The paper's sequence is radial / along the rings / radial."""
+    ph = zigzag_phases(rs)
+    if len(ph) != 3:
+        return "no data"
+    ok = [ph[0][0] > ph[0][1], ph[1][1] > ph[1][0], ph[2][0] > ph[2][1]]
+    if all(ok):
+        return "yes"
+    said = ["radial start", "deflection along the rings", "radial end"]
+    return ("partly: " + ", ".join(s for s, o in zip(said, ok) if o) + " yes; "
+            + ", ".join(s for s, o in zip(said, ok) if not o) + " no") if any(ok) else "no"
 
 
 def nail_discussion(nm, nc):

@@ -19,6 +19,14 @@ doc/fix_beam_break.rst) and prints a JSON dict:
   cell size along the principal axis (1 = straight);
 * extent_um: end-to-end length of the main crack along its principal axis.
 
+growth_phases(cracks, ring_angle) follows the main crack in the order its walls broke:
+each wall gets the local direction of the crack around it (principal axis of the main
+crack's midpoints within `local_um`, default 75 um = 2.5 cells): radial (within 30 deg of
+R), along the rings (within 30 deg of T) or neither; the walls, sorted by step, are split
+into `nphase` equal parts (default 3: early, middle, late) and each part reports its
+shares of radial and along-ring walls. The paper's RT45 zig-zag (radial, then along the
+early/latewood transition, then a sudden radial failure) is radial / along / radial.
+
 wall_families(cracks, data_file, ring_angle) counts the broken walls by family and
 mechanism: "t" walls lie within 45 deg of the ring tangent (woodspec's h walls, along T),
 "r" walls are the others (the l walls, 12 deg from R); wall directions from the
@@ -53,6 +61,37 @@ def fold(a):
     return min(a, 180.0 - a)
 
 
+def main_crack(xy, link_um=45.0):
+    """Mask of the largest cluster of midpoints linked when closer than link_um."""
+    from scipy.sparse import coo_matrix
+    pairs = cKDTree(xy).query_pairs(link_um, output_type="ndarray")
+    n = len(xy)
+    g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)) if len(pairs) else coo_matrix((n, n))
+    _, lab = connected_components(g, directed=False)
+    return lab == np.bincount(lab).argmax()
+
+
+def principal_angle(p):
+    """Direction (degrees) of the principal axis of the points p (n, 2)."""
+    c = p - p.mean(axis=0)
+    d = np.linalg.eigh(c.T @ c)[1][:, -1]
+    return float(np.degrees(np.arctan2(d[1], d[0])))
+
+
+def growth_phases(cr, ring_angle, link_um=45.0, local_um=75.0, nphase=3):
+    """[{"radial": share, "along_rings": share, "n": walls}] of the main crack's walls in
+    nphase parts of their breaking order (see the module doc)."""
+    if len(cr) < 3 * nphase:
+        return []
+    main = main_crack(cr[:, 5:7], link_um)
+    p, step = cr[main, 5:7], cr[main, 0]
+    tree = cKDTree(p)
+    a = np.array([fold(principal_angle(p[tree.query_ball_point(q, local_um)]) - ring_angle) for q in p])
+    order = np.argsort(step, kind="stable")
+    return [dict(radial=float((a[k] >= 60.0).mean()), along_rings=float((a[k] <= 30.0).mean()), n=int(len(k)))
+            for k in np.array_split(order, nphase)]
+
+
 def metrics(cr, ring_angle=None, link_um=45.0, bin_um=30.0):
     out = dict(n_broken=int(len(cr)))
     if len(cr) == 0:
@@ -62,12 +101,7 @@ def metrics(cr, ring_angle=None, link_um=45.0, bin_um=30.0):
     out["n_peel"] = int((mech == 2).sum())
     out["peel_share"] = out["n_peel"] / len(cr)
     xy = cr[:, 5:7]
-    pairs = cKDTree(xy).query_pairs(link_um, output_type="ndarray")
-    from scipy.sparse import coo_matrix
-    n = len(xy)
-    g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)) if len(pairs) else coo_matrix((n, n))
-    _, lab = connected_components(g, directed=False)
-    main = lab == np.bincount(lab).argmax()
+    main = main_crack(xy, link_um)
     p = xy[main]
     out["n_main"] = int(main.sum())
     out["peel_share_main"] = float((mech[main] == 2).mean())

@@ -1,0 +1,52 @@
+"""examples/common/crack_metrics.py on synthetic crack patterns with known answers:
+direction, tortuosity and the growth phases of the main crack (the RT45 zig-zag measure)."""
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import REPO
+
+sys.path.insert(0, str(REPO / "examples" / "common"))
+import crack_metrics as CM  # noqa: E402
+
+
+def cracks(points, steps, mech=1):
+    cr = np.zeros((len(points), 14))
+    cr[:, 0] = steps
+    cr[:, 4] = mech
+    cr[:, 5:7] = points
+    return cr
+
+
+def test_straight_crack_direction_and_tortuosity():
+    # a straight crack at 30 deg to x, midpoints 20 um apart, plus a far stray break
+    s = np.arange(30) * 20.0
+    pts = np.c_[s * np.cos(np.radians(30)), s * np.sin(np.radians(30))]
+    cr = cracks(np.vstack([pts, [[2000.0, 2000.0]]]), np.arange(31))
+    m = CM.metrics(cr, ring_angle=120.0)
+    assert m["n_main"] == 30
+    assert m["angle_load_deg"] == pytest.approx(30.0, abs=1e-6)
+    assert m["angle_ring_deg"] == pytest.approx(90.0, abs=1e-6)
+    assert m["tortuosity"] == pytest.approx(1.0, abs=1e-9)
+
+
+@pytest.mark.parametrize("ring", [0.0, 45.0])
+def test_growth_phases_of_a_zig_zag(ring):
+    """Radial for 20 breaks, along the rings for 20, radial again for 20 (rings at `ring`
+    degrees, R perpendicular): early radial, middle along the rings, late radial."""
+    t = np.array([np.cos(np.radians(ring)), np.sin(np.radians(ring))])
+    r = np.array([-t[1], t[0]])
+    seg1 = np.outer(np.arange(20) * 25.0, r)
+    seg2 = seg1[-1] + np.outer(np.arange(1, 21) * 25.0, t)
+    seg3 = seg2[-1] + np.outer(np.arange(1, 21) * 25.0, r)
+    cr = cracks(np.vstack([seg1, seg2, seg3]), np.arange(60) * 10)
+    ph = CM.growth_phases(cr, ring)
+    assert [p["n"] for p in ph] == [20, 20, 20]
+    assert ph[0]["radial"] >= 0.8 and ph[0]["along_rings"] <= 0.2
+    assert ph[1]["along_rings"] >= 0.8 and ph[1]["radial"] <= 0.2
+    assert ph[2]["radial"] >= 0.8 and ph[2]["along_rings"] <= 0.2
+    # the breaking order decides, not the position: reversed steps swap nothing here
+    # (radial / along / radial is symmetric), but a ring-first order is seen as such
+    cr2 = cracks(np.vstack([seg2, seg1, seg3]), np.arange(60) * 10)
+    assert CM.growth_phases(cr2, ring)[0]["along_rings"] >= 0.8
