@@ -2,7 +2,7 @@
 compute property/local (the former per-beam dump of the decks), with one copy of the
 data in memory: the same lines (column header aside; broken beams, which bond/local
 lists with zero state, left out) on 1 and 2 ranks, newton_bond on and off; exact integer
-atom IDs; clear errors."""
+atom IDs; clear errors. Also on 4 ranks (oversubscribed: atom migration between 4 subdomains)."""
 import sys
 
 import pytest
@@ -19,7 +19,7 @@ def beam_files(out):
     return sorted(p.name for p in out.glob("beams.*.dump"))
 
 
-@pytest.mark.parametrize("np,newton", [(1, "on"), (2, "on"), (2, "off")])
+@pytest.mark.parametrize("np,newton", [(1, "on"), (2, "on"), (2, "off"), (4, "on")])
 def test_same_rows_as_bond_local(tmp_path, np, newton):
     if np > 1 and not MPIRUN:
         pytest.skip("no mpirun")
