@@ -31,16 +31,15 @@ def test_same_rows_as_bond_local(tmp_path, np, newton):
         out.mkdir()
         # pulled fast so that beams break within the run
         deck = C.scene_deck(data, js, 3000, thermo=1000, dump_every=1000, outdir=out.name, beam_style=style,
-                            ghost="multi" if newton == "on" else "single",
-                            extra_pre=f"newton on {newton}" if newton == "off" else "")
+                            ghost="multi" if newton == "on" else "single")
         deck = deck.replace("velocity right set 0.2", "velocity right set 20.0")
         if style == "local":
             # the bond types, row by row (negative: broken)
             deck = deck.replace("\nrun 3000", f"\ncompute bt lattice property/local btype\n"
                                 f"dump bt all local 1000 {out.name}/types.*.dump c_bt\nrun 3000")
-        if newton == "off":
+        if newton == "off":    # newton_bond off must come before the box exists
             deck = deck.replace("atom_style bpm/sphere", "newton on off\natom_style bpm/sphere")
-            deck = deck.replace(f"\nnewton on {newton}\n", "\n")
+        assert deck.count("newton on off") == (newton == "off")
         assert ("beam 1000" in deck) == (style == "beam")
         run_lmp(deck, tmp_path, np=np)
         outs[style] = out
