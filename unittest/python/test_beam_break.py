@@ -239,6 +239,28 @@ run 100
     assert len(ev) == 1 and ev[0][4] == 1
 
 
+@pytest.mark.parametrize("axis", [1, -1])
+def test_shear_force_does_not_peel(lmp, axis):
+    """A wall perpendicular to the ring tangent, bent by turning node 2: its shear force
+    V = (Mi + Mj)/L points along t and grows past the peel threshold, but the peel load is
+    the axial pull N |e.t| = 0 (bending is the rupture criterion's load, here switched off
+    by p2 = 1e6): nothing breaks, for either sense of the shear force."""
+    write_two(lmp.dir)
+    p1, area = 0.1, 1.0
+    script = head() + f"""
+fix rot a2 move rotate {L} 0 0 0 0 {axis} 20.0
+fix br pair beam/break weibull {M_WB} {EPS0} {SEED} p2 1e6 peel {p1} {area} 90.0
+dump d all local 1 dump.events f_br[*]
+thermo_style custom step f_br[1] f_br[2]
+run 200
+write_dump pair beam final.beams atom1 atom2 V
+"""
+    res = lmp(script)
+    assert events(res) == [] and res.thermo()["f_br[2]"][-1] == 0
+    V = float((res.cwd / "final.beams").read_text().splitlines()[-1].split()[2])
+    assert abs(V) > 3.0 * p1 * area * threshold(1, 2) / EPS0
+
+
 def test_damage_per_atom_and_broken_state_survive_restart(lmp):
     write_two(lmp.dir)
     script = head() + f"""
