@@ -45,8 +45,8 @@ PAPER = {
 
 # Sweep of the debonding stress p1 (and one p2) on RT and TR, first seed: regenerated
 # by this script (--skip-calibration leaves the section out). (p1 in 1e3 Pa, p2)
-SWEEP = [(10.0e3, 2.0), (5.0e3, 2.0), (4.5e3, 2.0), (4.0e3, 2.0), (3.5e3, 2.0), (3.0e3, 2.0), (4.0e3, 3.0)]
-DEFAULT_P = (4.0e3, 2.0)    # the decks' defaults (examples/common/tension.lmp)
+SWEEP = [(10.0e3, 2.0), (5.0e3, 2.0), (4.5e3, 2.0), (4.0e3, 2.0), (3.5e3, 2.0), (3.0e3, 2.0), (3.5e3, 3.0)]
+DEFAULT_P = (3.5e3, 2.0)    # the decks' defaults (examples/common/tension.lmp)
 
 def commit():
     try:
@@ -77,15 +77,16 @@ def run(cwd, deck, args=(), log="run.txt"):
     return cwd
 
 
-def tension_job(ex, cfg, seed, reuse, p=None):
+def tension_job(ex, cfg, seed, reuse, p=None, size="default"):
     """One run of a notched tension deck; p = (p1, p2) other than the decks' defaults."""
-    d = ex / (f"{cfg}_s{seed}" if p is None else f"{cfg}_s{seed}_p1_{p[0]:g}_p2_{p[1]:g}")
-    csv = d / "out" / f"{cfg}_default_load_displacement.csv"
+    name = f"{cfg}_s{seed}" if p is None else f"{cfg}_s{seed}_p1_{p[0]:g}_p2_{p[1]:g}"
+    d = ex / (name if size == "default" else f"{name}_{size}")
+    csv = d / "out" / f"{cfg}_{size}_load_displacement.csv"
     if reuse and csv.is_file() and (d / "out" / "cracks.final.dump").is_file():
         return d
     d.mkdir(exist_ok=True)
     shutil.copy(EX / f"{cfg}_tension" / f"in.{cfg}_tension", d)
-    args = ["-var", "seed", str(seed)]
+    args = ["-var", "seed", str(seed), "-var", "size", size]
     if p is not None:
         args += ["-var", "p1", f"{p[0]:g}", "-var", "p2", f"{p[1]:g}"]
     return run(d, f"in.{cfg}_tension", args)
@@ -111,18 +112,33 @@ def calibration_table(res):
     return rows
 
 
-def tension_result(d, cfg):
-    spec = f"{cfg}_default"
+def notch_tip(meta):
+    """(x, y) of the notch tip of a woodspec specimen (its JSON metadata)."""
+    n = meta["notch"]
+    return np.array([n["center_x_um"], n["depth_um"]])
+
+
+def tension_result(d, cfg, size="default"):
+    spec = f"{cfg}_{size}"
     ld = np.genfromtxt(d / "out" / f"{spec}_load_displacement.csv", delimiter=",", names=True)
     meta = json.load(open(d / f"{spec}.json"))
     ip = int(np.argmax(ld["load_nN"]))
     cr = crack_metrics.read_cracks(d / "out" / "cracks.final.dump")
-    m = crack_metrics.metrics(cr, meta["ring_tangent_angle_deg"])
-    m.update(crack_metrics.wall_families(cr, d / f"{spec}.data", meta["ring_tangent_angle_deg"]))
-    m["phases"] = crack_metrics.growth_phases(cr, meta["ring_tangent_angle_deg"])
+    ring = meta["ring_tangent_angle_deg"]
+    m = crack_metrics.metrics(cr, ring)
+    m.update(crack_metrics.wall_families(cr, d / f"{spec}.data", ring))
+    m["phases"] = crack_metrics.growth_phases(cr, ring)
+    # the crack from the notch (the paper describes that one) and where the damage starts
+    tip = notch_tip(meta)
+    nc = crack_metrics.notch_crack(cr[:, 5:7], tip)
+    m["n_notch"] = int(nc.sum())
+    m["phases_notch"] = crack_metrics.growth_phases(cr, ring, crack=nc)
+    m["init_notch"] = crack_metrics.initiation_near(cr, tip, meta["notch"]["depth_um"])
+    # load at the held end / at the pulled end on the rise to the peak (1 = quasi-static)
+    balance = float(crack_metrics.rise_balance(ld).mean()) if "load_left_nN" in ld.dtype.names else np.nan
     return dict(ld=ld, peak_nN=float(ld["load_nN"][ip]), peak_MPa=float(ld["stress_MPa"][ip]),
                 disp_peak_um=float(ld["disp_um"][ip]), final_ratio=float(ld["load_nN"][-1] / ld["load_nN"][ip]),
-                **m)
+                balance=balance, **m)
 
 
 def plot_curves(results, seeds, png):
@@ -159,6 +175,8 @@ def main():
     ap.add_argument("--skip-moduli", action="store_true")
     ap.add_argument("--skip-nail", action="store_true")
     ap.add_argument("--skip-calibration", action="store_true", help="leave out the p1/p2 sweep (10 runs)")
+    ap.add_argument("--skip-large", action="store_true",
+                    help="leave out RT45 at the paper size (6 x 3 mm, one run per seed, ~12 min each on one core)")
     ap.add_argument("--out", type=Path, default=REPO / "doc" / "validation.md")
     a = ap.parse_args()
     ex = scratch(a.work.resolve())
@@ -170,11 +188,13 @@ def main():
     if not a.skip_moduli:
         extra.append("moduli")
     if not a.skip_nail and (EX / "nail" / "in.nail").is_file():
-        extra += ["nail", "nail_crush"]    # the second: bending rupture also in compression
+        # nail = first seed; nail_s<seed> the others; nail_crush: bending rupture also in compression
+        extra += ["nail", *[f"nail_s{sd}" for sd in a.seeds[1:]], "nail_crush"]
 
     def other(name):
         d = ex / name
-        src, args = (("nail", ["-var", "crush", "yes"]) if name == "nail_crush" else (name, []))
+        src, args = (("nail", ["-var", "crush", "yes"]) if name == "nail_crush" else
+                     ("nail", ["-var", "seed", name[6:]]) if name.startswith("nail_s") else (name, []))
         done = d / "out" / ("moduli.md" if name == "moduli" else "cracks.final.dump")
         if a.reuse and done.is_file():
             return d
@@ -186,14 +206,21 @@ def main():
 
     sweep = [] if a.skip_calibration else [(c, p) for p in SWEEP for c in ("rt", "tr") if p != DEFAULT_P]
     with ThreadPoolExecutor(a.jobs) as pool:
+        # the long paper-size runs first, so that the short ones fill the gaps
+        lfuts = {} if a.skip_large else {s: pool.submit(tension_job, ex, "rt45", s, a.reuse, None, "large")
+                                          for s in a.seeds}
         futs = {(c, s): pool.submit(tension_job, ex, c, s, a.reuse) for c, s in jobs}
         ofuts = {n: pool.submit(other, n) for n in extra}
         cfuts = {k: pool.submit(tension_job, ex, k[0], a.seeds[0], a.reuse, k[1]) for k in sweep}
         dirs = {k: f.result() for k, f in futs.items()}
         odirs = {k: f.result() for k, f in ofuts.items()}
         cdirs = {k: f.result() for k, f in cfuts.items()}
+        ldirs = {k: f.result() for k, f in lfuts.items()}
 
     results = {c: {s: tension_result(dirs[(c, s)], c) for s in a.seeds} for c in CFGS}
+    large = {s: tension_result(d, "rt45", "large") for s, d in ldirs.items()}
+    if large:
+        shutil.copy(ldirs[a.seeds[0]] / "out" / "rt45_large_cracks.png", figdir / "rt45_large_cracks.png")
     plot_curves(results, a.seeds, figdir / "load_displacement.png")
     for c in CFGS:
         shutil.copy(dirs[(c, a.seeds[0])] / "out" / f"{c}_default_cracks.png", figdir / f"{c}_cracks.png")
@@ -211,6 +238,12 @@ def main():
          "and the nail permeation grows its damage along T instead of crushing the contact zone.",
          "Since then the peel load is the wall's axial pull along T (shear left out) and p1 = 4 MPa",
          "(was 5 MPa with the full force): TR peeling now dominates, TR peaks fell (below).",
+         "Later on 15 Dec 2026 the loading became quasi-static as measured below: drag 10 instead of",
+         "50 pg/µs, pull 0.1 instead of 0.2 µm/µs (0.04 at the paper size), a smooth 30 µs velocity ramp",
+         "(doc/paper_deviations.md), and p1 = 3.5 MPa, recalibrated on the sweep below. Column",
+         "'held/pulled': the ratio of the two loading points' loads on the rise to the peak. Under the",
+         "former protocol the pulled end carried about 15 % more than the held one in TR and RT45",
+         "(0.85 on the default RT45 specimen): the drag of the moving nodes, which raised their peaks.",
          "Every number below comes from the runs of this script; the default decks and parameters",
          "are those of `examples/common/tension.lmp` (Weibull m = 6, eps0 = 0.0055, p2 = 2,",
          "p1 = see the deck, peel area = mean wall cross-section, default 2.4 x 1.2 mm specimens).", ""]
@@ -229,9 +262,10 @@ def main():
           "term (eps/eps_d)^2 is ~1e-3 of the criterion, phi/eps_d = p2), so p2 shifts rupture against",
           "peeling in every configuration alike; p1 is the lever. Lowering p1 raises peeling in TR",
           "(the h walls along T are pulled along the ring tangent) and, below the chosen value, in RT,",
-          "whose crack then leaves the ring direction (table). p1 = 4 MPa (default of all decks) is",
-          "the value of the sweep where TR peels more than it ruptures while RT stays",
-          "rupture-dominated with its crack along the rings. The peel load is the wall's axial pull",
+          "whose crack then leaves the ring direction (table). p1 = 3.5 MPa (default of all decks) is",
+          "the largest value of the sweep at which TR peels more than it ruptures while RT stays",
+          "rupture-dominated with its crack along the rings (4 MPa before the quasi-static protocol",
+          "of 15 Dec 2026, which lowered the TR peak and its peel share at 4 MPa to 0.44). The peel load is the wall's axial pull",
           "along T (N |e.t|): with the wall's full force (shear included; until 15 Dec 2026) the bent",
           "radial walls near an RT crack tip peeled as well, and no p1 gave a TR peel share above",
           "0.41 with the RT crack along the rings (then p1 = 5 MPa; doc/paper_deviations.md).",
@@ -252,12 +286,16 @@ def main():
           "end-to-end length (1 = straight); peel share = peels / all broken beams. Growth phases:",
           "the main crack's walls in breaking order, split in thirds (early, middle, late); each wall",
           "is radial or along the rings when the crack around it (75 µm) lies within 30° of R or T",
-          "(`crack_metrics.growth_phases`).", "",
-          "| config | peak stress (MPa) | disp. at peak (µm) | ruptures | peels | peel share | "
-          "crack angle to load (°) | crack angle to rings (°) | tortuosity |",
-          "|---|---|---|---|---|---|---|---|---|"]
-    F = dict(peak_MPa="{:.3f}", disp_peak_um="{:.2f}", n_rupture="{:.0f}", n_peel="{:.0f}", peel_share="{:.2f}",
-             angle_load_deg="{:.0f}", angle_ring_deg="{:.0f}", tortuosity="{:.2f}")
+          "(`crack_metrics.growth_phases`). The crack from the notch is the cluster of the broken wall",
+          "nearest the notch tip (the paper describes that crack; the main crack can be another one);",
+          "its phases are measured the same way. Held/pulled end load: the ratio of the loads of the two",
+          "loading points, mean over the samples at 30-90 % of the peak load before the peak",
+          "(1 = quasi-static; the difference is the drag and inertia of the moving nodes).", "",
+          "| config | peak stress (MPa) | held/pulled end load, rise to the peak | disp. at peak (µm) | ruptures | peels | "
+          "peel share | crack angle to load (°) | crack angle to rings (°) | tortuosity |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
+    F = dict(peak_MPa="{:.3f}", balance="{:.3f}", disp_peak_um="{:.2f}", n_rupture="{:.0f}", n_peel="{:.0f}",
+             peel_share="{:.2f}", angle_load_deg="{:.0f}", angle_ring_deg="{:.0f}", tortuosity="{:.2f}")
     agg = {}
     for c in CFGS:
         rs = list(results[c].values())
@@ -277,24 +315,30 @@ def main():
         rs = list(results[c].values())
         L += [f"### {c.upper()}", "", f"Paper: {PAPER[c]}.", "",
               f"![{c} cracks](validation/{c}_cracks.png)", "",
-              "Per seed: " + "; ".join(
-                  f"seed {s}: peak {r['peak_MPa']:.3f} MPa, {r['n_rupture']} ruptures, {r['n_peel']} peels, "
-                  f"angle to load {r.get('angle_load_deg', np.nan):.0f}°, to rings {r.get('angle_ring_deg', np.nan):.0f}°, "
-                  f"tortuosity {r.get('tortuosity', np.nan):.2f}, final/peak load {r['final_ratio']:.2f}, "
-                  "growth phases radial / along rings " + ", ".join(
-                      f"{p['radial']:.2f} / {p['along_rings']:.2f}" for p in r.get("phases", []))
-                  for s, r in zip(a.seeds, rs)) + ".", ""]
+              "Per seed: " + "; ".join(seed_line(s, r) for s, r in zip(a.seeds, rs)) + ".", ""]
+        if c == "rt45" and large:
+            L += ["#### RT45 at the paper size (`-var size large`, 6 x 3 mm, 0.75 mm notch)", "",
+                  "The paper's specimen: 2.5 times the default in every length, so the crack from the notch",
+                  "crosses about two rings before it reaches the far edge (one at the default size).", "",
+                  "![rt45 large cracks](validation/rt45_large_cracks.png)", "",
+                  "Per seed: " + "; ".join(seed_line(s, large[s]) for s in a.seeds) + ".", ""]
     nm = {}
     if "nail" in odirs:
         sys.path.insert(0, str(EX / "nail"))
         import nail_metrics
         nm = nail_metrics.metrics(odirs["nail"])
         nm_crush = nail_metrics.metrics(odirs["nail_crush"])
+        nseeds = {a.seeds[0]: nm, **{sd: nail_metrics.metrics(odirs[f"nail_s{sd}"]) for sd in a.seeds[1:]}}
+        nm_t = [m.get("t_share", np.nan) for m in nseeds.values()]
+        nm_out = [m.get("n_outside", 0) for m in nseeds.values()]
         shutil.copy(odirs["nail"] / "out" / "nail_cracks.png", figdir / "nail_cracks.png")
         L += ["## Nail permeation (examples/nail)", "",
               "Paper: a growing circular object in the centre; crack growth mainly in the tangential direction.", "",
-              "![nail](validation/nail_cracks.png)", "", nail_metrics.describe(nm), "",
-              *nail_discussion(nm, nm_crush), ""]
+              "![nail](validation/nail_cracks.png)", "", f"Seed {a.seeds[0]} (picture): " + nail_metrics.describe(nm), "",
+              "All seeds, share of the broken walls outside the contact zone within 45° of T: " + ", ".join(
+                  f"seed {sd} {100 * m.get('t_share', np.nan):.0f} % of {m.get('n_outside', 0)}" for sd, m in nseeds.items())
+              + f"; mean {100 * np.nanmean(nm_t):.0f} ± {100 * np.nanstd(nm_t, ddof=1):.0f} %.", "",
+              *nail_discussion(nm, nm_crush, np.nanmean(nm_t), nm_out), ""]
     A = agg
     L += ["## Summary: the paper's observations and the measured numbers", "",
           "| observation (Wittel et al.) | measured (mean over the seeds) | reproduced? |", "|---|---|---|",
@@ -312,12 +356,15 @@ def main():
           f"| RT45: mix of rupture and peeling | peel share {A['rt45']['peel_share']:.2f} | "
           f"{'yes' if 0.1 < A['rt45']['peel_share'] < 0.9 else 'no'} |",
           f"| RT45: radial start, deflection along the rings, sudden radial failure (zig-zag) | "
-          f"main crack in breaking order, share radial / along the rings: {zigzag_cells(results['rt45'])} | "
-          f"{zigzag_verdict(results['rt45'])} |"]
+          f"crack from the notch in breaking order, share radial / along the rings, default size: "
+          f"{zigzag_cells(results['rt45'])}" + (f"; paper size: {zigzag_cells(large)}" if large else "") + " | "
+          + (f"paper size: {zigzag_verdict(large)}; default size: " if large else "")
+          + f"{zigzag_verdict(results['rt45'])} |"]
     if "nail" in odirs:
-        L.append(f"| nail: cracks mainly tangential | {100 * nm.get('t_share', np.nan):.0f} % of the "
-                 f"{nm.get('n_outside', 0)} broken walls outside the contact zone within 45° of T | "
-                 f"{'yes' if nm.get('t_share', 0) > 0.6 and nm.get('n_outside', 0) > 20 else 'no'} |")
+        L.append(f"| nail: cracks mainly tangential | {100 * np.nanmean(nm_t):.0f} ± {100 * np.nanstd(nm_t, ddof=1):.0f} % of the "
+                 f"broken walls outside the contact zone ({', '.join(map(str, nm_out))}) within 45° of T, "
+                 f"{len(nm_t)} seeds (50 % = isotropic) | "
+                 f"{'yes' if np.nanmean(nm_t) > 0.6 and min(nm_out) > 20 else 'no'} |")
     order = sorted(CFGS, key=lambda c: -A[c]["peak_MPa"])
     L += ["", "Peak loads (mean nominal stress): " + " > ".join(f"{c.upper()} {A[c]['peak_MPa']:.3f}" for c in order)
           + " MPa (differences smaller than the seed spread above are not significant). "
@@ -326,16 +373,34 @@ def main():
     print(f"validate.py: wrote {a.out} and {figdir}/")
 
 
-def zigzag_phases(rs):
-    """Mean over the seeds of the (radial, along-ring) shares of each growth phase."""
-    ph = [r["phases"] for r in rs.values() if r.get("phases")]
+def phases_text(ph):
+    return ", ".join(f"{p['radial']:.2f} / {p['along_rings']:.2f}" for p in ph) if ph else "too few walls"
+
+
+def seed_line(s, r):
+    return (f"seed {s}: peak {r['peak_MPa']:.3f} MPa (held/pulled end on the rise {r['balance']:.3f}), {r['n_rupture']} ruptures, "
+            f"{r['n_peel']} peels, angle to load {r.get('angle_load_deg', np.nan):.0f}°, "
+            f"to rings {r.get('angle_ring_deg', np.nan):.0f}°, tortuosity {r.get('tortuosity', np.nan):.2f}, "
+            f"final/peak load {r['final_ratio']:.2f}, main-crack growth phases radial / along rings "
+            f"{phases_text(r.get('phases'))}; crack from the notch {r['n_notch']} walls, phases "
+            f"{phases_text(r.get('phases_notch'))}; first 10 % of the breaks within a notch depth of "
+            f"the tip {r['init_notch']:.2f}")
+
+
+def zigzag_phases(rs, key="phases_notch"):
+    """Mean over the seeds of the (radial, along-ring) shares of each growth phase of the
+    crack from the notch (key="phases": of the main crack)."""
+    ph = [r[key] for r in rs.values() if r.get(key)]
     return [(np.mean([p[k]["radial"] for p in ph]), np.mean([p[k]["along_rings"] for p in ph]))
             for k in range(len(ph[0]))] if ph else []
 
 
 def zigzag_cells(rs):
     names = ("early", "middle", "late")
-    return ", ".join(f"{n} {r:.2f} / {t:.2f}" for n, (r, t) in zip(names, zigzag_phases(rs))) + " (mean over the seeds)"
+    n = sum(1 for r in rs.values() if r.get("phases_notch"))
+    return (", ".join(f"{n} {r:.2f} / {t:.2f}" for n, (r, t) in zip(names, zigzag_phases(rs)))
+            + f" (mean over the {n} seeds whose notch crack has 9 walls or more); damage starts at the notch: "
+            f"{np.mean([r['init_notch'] for r in rs.values()]):.2f} of the first 10 % of the breaks")
 
 
 def zigzag_verdict(rs):
@@ -351,21 +416,24 @@ def zigzag_verdict(rs):
             + ", ".join(s for s, o in zip(said, ok) if not o) + " no") if any(ok) else "no"
 
 
-def nail_discussion(nm, nc):
-    """What the nail numbers say (the text follows the measured numbers); nc: the same
+def nail_discussion(nm, nc, t_mean, n_out):
+    """What the nail numbers say (the text follows the measured numbers): nm, the first seed;
+    t_mean, n_out: mean T share and walls outside the contact zone of all seeds; nc: the same
     deck with `-var crush yes` (bending rupture also under axial compression)."""
     crush = (f"The same deck with `-var crush yes` (bending also ruptures walls under axial compression,",
              f"the criterion before 15 Dec 2026): {nc['n_broken']} broken walls, {nc['n_outside']} outside the",
              f"contact zone ({100 * nc['t_share']:.0f} % of those within 45° of T, RMS extent T/R = "
              f"{nc['anisotropy']:.2f}).")
-    if nm.get("t_share", 0) > 0.6 and nm.get("n_outside", 0) > 20:
-        return [f"The damage leaves the contact zone ({nm['n_outside']} of {nm['n_broken']} broken walls lie",
-                f"outside it) and grows mainly along T: {100 * nm['t_share']:.0f} % of those within 45° of T,",
-                f"RMS extent T/R = {nm['anisotropy']:.2f}. It is a band of broken walls rather than a few",
-                "sharp cracks (picture).", *crush]
-    return ["The walls fail where the disc sweeps over them (crushing); hardly any crack leaves the",
-            "contact zone, so the tangential crack growth of the paper is not reproduced.", *crush]
-
+    if min(n_out) <= 20:
+        return ["The walls fail where the disc sweeps over them (crushing); hardly any crack leaves the",
+                "contact zone, so the tangential crack growth of the paper is not reproduced.", *crush]
+    if t_mean > 0.6:
+        return [f"The damage leaves the contact zone and grows mainly along T ({100 * t_mean:.0f} % of the walls",
+                f"outside it within 45° of T, mean of the seeds; seed shown: RMS extent T/R = {nm['anisotropy']:.2f}).",
+                "It is a band of broken walls rather than a few sharp cracks (picture).", *crush]
+    return [f"The damage leaves the contact zone but grows about as much along R as along T ({100 * t_mean:.0f} %",
+            "of the walls outside it within 45° of T, mean of the seeds), so the tangential crack",
+            "growth of the paper is not reproduced.", *crush]
 
 if __name__ == "__main__":
     main()

@@ -27,6 +27,11 @@ into `nphase` equal parts (default 3: early, middle, late) and each part reports
 shares of radial and along-ring walls. The paper's RT45 zig-zag (radial, then along the
 early/latewood transition, then a sudden radial failure) is radial / along / radial.
 
+notch_crack(xy, tip) is the crack that starts at the notch (the cluster of the broken wall
+nearest the notch tip); growth_phases(..., crack=mask) follows it instead of the main crack.
+initiation_near(cracks, tip, radius) is the share of the first 10 % of the broken walls
+that lie within `radius` of the notch tip.
+
 wall_families(cracks, data_file, ring_angle) counts the broken walls by family and
 mechanism: "t" walls lie within 45 deg of the ring tangent (woodspec's h walls, along T),
 "r" walls are the others (the l walls, 12 deg from R); wall directions from the
@@ -61,14 +66,40 @@ def fold(a):
     return min(a, 180.0 - a)
 
 
-def main_crack(xy, link_um=45.0):
-    """Mask of the largest cluster of midpoints linked when closer than link_um."""
+def clusters(xy, link_um=45.0):
+    """Cluster label of each midpoint; midpoints closer than link_um are linked."""
     from scipy.sparse import coo_matrix
     pairs = cKDTree(xy).query_pairs(link_um, output_type="ndarray")
     n = len(xy)
     g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)) if len(pairs) else coo_matrix((n, n))
-    _, lab = connected_components(g, directed=False)
+    return connected_components(g, directed=False)[1]
+
+
+def main_crack(xy, link_um=45.0):
+    """Mask of the largest cluster of midpoints linked when closer than link_um."""
+    lab = clusters(xy, link_um)
     return lab == np.bincount(lab).argmax()
+
+
+def notch_crack(xy, tip, link_um=45.0, reach_um=60.0):
+    """Mask of the crack that starts at the notch: the cluster of the broken wall nearest
+    the notch tip, if that wall lies within reach_um of it (else no wall)."""
+    if len(xy) == 0:
+        return np.zeros(0, bool)
+    r = np.hypot(*(np.asarray(xy) - tip).T)
+    if r.min() > reach_um:
+        return np.zeros(len(xy), bool)
+    lab = clusters(xy, link_um)
+    return lab == lab[np.argmin(r)]
+
+
+def initiation_near(cr, tip, radius_um, frac=0.1):
+    """Share of the first `frac` of the broken walls (breaking order) whose midpoints lie
+    within radius_um of the notch tip: 1 = damage starts at the notch."""
+    if len(cr) == 0:
+        return float("nan")
+    first = np.argsort(cr[:, 0], kind="stable")[:max(1, int(round(frac * len(cr))))]
+    return float((np.hypot(*(cr[first, 5:7] - tip).T) < radius_um).mean())
 
 
 def principal_angle(p):
@@ -78,12 +109,13 @@ def principal_angle(p):
     return float(np.degrees(np.arctan2(d[1], d[0])))
 
 
-def growth_phases(cr, ring_angle, link_um=45.0, local_um=75.0, nphase=3):
-    """[{"radial": share, "along_rings": share, "n": walls}] of the main crack's walls in
-    nphase parts of their breaking order (see the module doc)."""
-    if len(cr) < 3 * nphase:
+def growth_phases(cr, ring_angle, link_um=45.0, local_um=75.0, nphase=3, crack=None):
+    """[{"radial": share, "along_rings": share, "n": walls}] of a crack's walls in nphase
+    parts of their breaking order (see the module doc); crack: mask of the crack's walls
+    (default: the main crack)."""
+    main = main_crack(cr[:, 5:7], link_um) if crack is None else np.asarray(crack, bool)
+    if main.sum() < 3 * nphase:
         return []
-    main = main_crack(cr[:, 5:7], link_um)
     p, step = cr[main, 5:7], cr[main, 0]
     tree = cKDTree(p)
     a = np.array([fold(principal_angle(p[tree.query_ball_point(q, local_um)]) - ring_angle) for q in p])
@@ -138,6 +170,16 @@ def data_positions(path):
         p = l.split()
         pos[int(p[0])] = (float(p[5]), float(p[6]))
     return pos
+
+
+def rise_balance(ld, lo=0.3, hi=0.9):
+    """Held / pulled loading point load in the samples of a load-displacement record (the
+    tension decks' CSV: load_nN, load_left_nN) on the rise to the peak, between lo and hi
+    times the peak load: 1 = quasi-static (no drag or inertia of the moving nodes)."""
+    ip = int(np.argmax(ld["load_nN"]))
+    y = ld["load_nN"][:ip]
+    sel = (y >= lo * y.max()) & (y <= hi * ld["load_nN"][ip]) if ip > 0 else np.zeros(0, bool)
+    return ld["load_left_nN"][:ip][sel] / y[sel]
 
 
 def wall_families(cr, data_file, ring_angle):

@@ -50,3 +50,26 @@ def test_growth_phases_of_a_zig_zag(ring):
     # (radial / along / radial is symmetric), but a ring-first order is seen as such
     cr2 = cracks(np.vstack([seg2, seg1, seg3]), np.arange(60) * 10)
     assert CM.growth_phases(cr2, ring)[0]["along_rings"] >= 0.8
+
+
+def test_notch_crack_is_the_cluster_at_the_notch_not_the_largest():
+    """A 10-wall crack from the notch tip and a 30-wall crack 1 mm away that broke first:
+    the main crack is the far one, the notch crack the near one; the damage starts away
+    from the notch (initiation share 0), and the notch crack's phases follow it alone."""
+    tip = np.array([1200.0, 300.0])
+    near = tip + np.outer(np.arange(10) * 25.0, [0.0, 1.0])          # radial if rings at 0 deg
+    far = np.array([2200.0, 300.0]) + np.outer(np.arange(30) * 25.0, [1.0, 0.0])
+    cr = cracks(np.vstack([near, far]), np.r_[np.arange(10) * 10 + 1000, np.arange(30) * 10])
+    nc = CM.notch_crack(cr[:, 5:7], tip)
+    assert nc.sum() == 10 and nc[:10].all()
+    assert CM.main_crack(cr[:, 5:7]).sum() == 30
+    assert CM.initiation_near(cr, tip, 300.0) == pytest.approx(0.0)
+    ph = CM.growth_phases(cr, 0.0, crack=nc, nphase=3)
+    assert [p["n"] for p in ph] == [4, 3, 3]
+    assert all(p["radial"] == 1.0 for p in ph)
+    # the notch breaks first: initiation share 1
+    cr[:10, 0] = np.arange(10)
+    cr[10:, 0] = 1000 + np.arange(30)
+    assert CM.initiation_near(cr, tip, 300.0, frac=0.25) == pytest.approx(1.0)
+    # nothing within reach of the notch tip: an empty notch crack
+    assert CM.notch_crack(cr[10:, 5:7], tip).sum() == 0

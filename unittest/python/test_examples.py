@@ -112,6 +112,22 @@ def test_tension_load_curve(cfg, tension_runs):
 
 
 @pytest.mark.parametrize("cfg", TENSION)
+def test_tension_is_quasi_static(cfg, tension_runs):
+    """On the rise to the peak (30-90 % of it) the held loading point carries the pulled
+    one's load within 3 % on average (8 % in any sample): the drag of the moving nodes and
+    their inertia are small against the load. (At the peak itself a breaking avalanche can
+    make the two differ: that is the fracture's dynamics, not the protocol's.) With the
+    first protocol's drag and speed (50 pg/us, 0.2 um/us, 10 us ramp) these small specimens
+    give mean 0.89 (TR) and 0.88 (RT45), the default RT45 specimen 0.85."""
+    d, _ = tension_runs[cfg]
+    ld = np.genfromtxt(d / "out" / f"{cfg}_small_load_displacement.csv", delimiter=",", names=True)
+    ratio = crack_metrics.rise_balance(ld)
+    assert len(ratio) >= 5
+    assert ratio.mean() == pytest.approx(1.0, abs=0.03), ratio
+    assert np.all(np.abs(ratio - 1.0) < 0.08), ratio
+
+
+@pytest.mark.parametrize("cfg", TENSION)
 def test_tension_files_mdanalysis(cfg, tension_runs):
     """The data file and every node dump are readable by MDAnalysis; damage in [0, 1]."""
     import json

@@ -62,9 +62,9 @@ def _run(d, np, ghost, extra=(), check=True):
 
 
 def _thermo(text):
-    """Thermo rows of the pulling runs (9 columns, step first)."""
+    """Thermo rows of the pulling runs (10 columns, step first; the 7th and 8th are counts)."""
     return [l.split() for l in text.splitlines()
-            if re.match(r"^\s+\d+\s+\S+\s+\S+\s+\S+\s+\S+\s+\d+\s+\d+\s+\S+\s+\S+\s*$", l)]
+            if re.match(r"^\s+\d+\s+\S+\s+\S+\s+\S+\s+\S+\s+\S+\s+\d+\s+\d+\s+\S+\s+\S+\s*$", l)]
 
 
 def _nghost(text):
