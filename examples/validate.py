@@ -1,19 +1,21 @@
 #!/usr/bin/python3
 """Regenerate doc/validation.md (and doc/validation/*.png) from fresh runs.
 
-usage: examples/validate.py [--seeds 4711 1234 777] [--jobs 2] [--work DIR] [--reuse]
+usage: examples/validate.py [--seeds 4711 1234 777] [--jobs 2] [--work DIR] [--reuse] [--skip-large]
                             [--skip-moduli] [--skip-nail]
 
 Runs, in a scratch copy of examples/ (default build/validation_runs, tools/ linked):
-* the three notched tension decks (rt, tr, rt45) for every seed (default size);
+* the three notched tension decks (rt, tr, rt45) for every seed (default size), and rt45
+  at the paper size (--size large);
 * examples/moduli (periodic blocks, homogenised moduli);
-* examples/nail (growing indenter), if present.
+* examples/nail (growing indenter) for every seed, and once with crush yes.
 Then measures, per run: peak load and nominal peak stress, displacement at the peak,
 ruptures and peels, and the crack metrics of examples/common/crack_metrics.py (main
 crack direction relative to the load and to the rings, tortuosity, peeling share),
 and writes the markdown report with the paper's observations beside the numbers.
 --reuse skips runs whose outputs are already in the work directory.
-All default runs together (with the calibration sweep) take about 30-40 min on 2 cores.
+All runs together (calibration sweep, nail over the seeds, RT45 at the paper size) took 25 min
+on 2 cores (15 Dec 2026); the three paper-size runs are the longest (~12 min each on one core).
 """
 import argparse
 import json
