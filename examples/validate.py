@@ -399,9 +399,9 @@ def zigzag_phases(rs, key="phases_notch"):
 
 def zigzag_cells(rs):
     names = ("early", "middle", "late")
-    n = sum(1 for r in rs.values() if r.get("phases_notch"))
-    return (", ".join(f"{n} {r:.2f} / {t:.2f}" for n, (r, t) in zip(names, zigzag_phases(rs)))
-            + f" (mean over the {n} seeds whose notch crack has 9 walls or more); damage starts at the notch: "
+    nseeds = sum(1 for r in rs.values() if r.get("phases_notch"))
+    return (", ".join(f"{name} {r:.2f} / {t:.2f}" for name, (r, t) in zip(names, zigzag_phases(rs)))
+            + f" (mean over the {nseeds} seeds whose notch crack has 9 walls or more); damage starts at the notch: "
             f"{np.mean([r['init_notch'] for r in rs.values()]):.2f} of the first 10 % of the breaks")
 
 

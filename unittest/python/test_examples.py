@@ -117,7 +117,7 @@ def test_tension_is_quasi_static(cfg, tension_runs):
     one's load within 3 % on average (8 % in any sample): the drag of the moving nodes and
     their inertia are small against the load. (At the peak itself a breaking avalanche can
     make the two differ: that is the fracture's dynamics, not the protocol's.) With the
-    first protocol's drag and speed (50 pg/us, 0.2 um/us, 10 us ramp) these small specimens
+    first protocol's drag and speed (50 pg/us, 0.2 um/us, over a 10 us smooth ramp) these small specimens
     give mean 0.89 (TR) and 0.88 (RT45), the default RT45 specimen 0.85."""
     d, _ = tension_runs[cfg]
     ld = np.genfromtxt(d / "out" / f"{cfg}_small_load_displacement.csv", delimiter=",", names=True)
