@@ -7,6 +7,8 @@ usage: examples/validate.py [--seeds 4711 1234 777] [--jobs 2] [--work DIR] [--r
 Runs, in a scratch copy of examples/ (default build/validation_runs, tools/ linked):
 * the three notched tension decks (rt, tr, rt45) for every seed (default size), and rt45
   at the paper size (--size large);
+* rt45 with the rings turned (-var rings inward) for every seed, and at the paper size for
+  the first; rt45 at two more values of p1 for every seed (the checks of its zig-zag);
 * examples/moduli (periodic blocks, homogenised moduli);
 * examples/nail (growing indenter) for every seed, and once with crush yes.
 Then measures, per run: peak load and nominal peak stress, displacement at the peak,
@@ -49,6 +51,8 @@ PAPER = {
 # by this script (--skip-calibration leaves the section out). (p1 in 1e3 Pa, p2)
 SWEEP = [(10.0e3, 2.0), (5.0e3, 2.0), (4.5e3, 2.0), (4.0e3, 2.0), (3.5e3, 2.0), (3.0e3, 2.0), (3.5e3, 3.0)]
 DEFAULT_P = (3.5e3, 2.0)    # the decks' defaults (examples/common/tension.lmp)
+# RT45 against p1 (p2 = 2), every seed, default size: where its crack path changes
+RT45_P1 = [5.0e3, 7.0e3]
 
 def commit():
     try:
@@ -79,11 +83,13 @@ def run(cwd, deck, args=(), log="run.txt"):
     return cwd
 
 
-def tension_job(ex, cfg, seed, reuse, p=None, size="default"):
-    """One run of a notched tension deck; p = (p1, p2) other than the decks' defaults."""
-    name = f"{cfg}_s{seed}" if p is None else f"{cfg}_s{seed}_p1_{p[0]:g}_p2_{p[1]:g}"
+def tension_job(ex, cfg, seed, reuse, p=None, size="default", rings="outward"):
+    """One run of a notched tension deck; p = (p1, p2) other than the decks' defaults;
+    rings = inward: the RT45 deck with -var rings inward (files rt45_inward_<size>.*)."""
+    base = cfg if rings == "outward" else f"{cfg}_{rings}"
+    name = f"{base}_s{seed}" if p is None else f"{base}_s{seed}_p1_{p[0]:g}_p2_{p[1]:g}"
     d = ex / (name if size == "default" else f"{name}_{size}")
-    csv = d / "out" / f"{cfg}_{size}_load_displacement.csv"
+    csv = d / "out" / f"{base}_{size}_load_displacement.csv"
     if reuse and csv.is_file() and (d / "out" / "cracks.final.dump").is_file():
         return d
     d.mkdir(exist_ok=True)
@@ -91,6 +97,8 @@ def tension_job(ex, cfg, seed, reuse, p=None, size="default"):
     args = ["-var", "seed", str(seed), "-var", "size", size]
     if p is not None:
         args += ["-var", "p1", f"{p[0]:g}", "-var", "p2", f"{p[1]:g}"]
+    if rings != "outward":
+        args += ["-var", "rings", rings]
     return run(d, f"in.{cfg}_tension", args)
 
 
@@ -120,8 +128,8 @@ def notch_tip(meta):
     return np.array([n["center_x_um"], n["depth_um"]])
 
 
-def tension_result(d, cfg, size="default"):
-    spec = f"{cfg}_{size}"
+def tension_result(d, cfg, size="default", stem=None):
+    spec = f"{stem or cfg}_{size}"
     ld = np.genfromtxt(d / "out" / f"{spec}_load_displacement.csv", delimiter=",", names=True)
     meta = json.load(open(d / f"{spec}.json"))
     ip = int(np.argmax(ld["load_nN"]))
@@ -211,6 +219,12 @@ def main():
         # the long paper-size runs first, so that the short ones fill the gaps
         lfuts = {} if a.skip_large else {s: pool.submit(tension_job, ex, "rt45", s, a.reuse, None, "large")
                                           for s in a.seeds}
+        # RT45 with the rings turned (-var rings inward): every seed, and the first at the paper size
+        ilfut = None if a.skip_large else pool.submit(tension_job, ex, "rt45", a.seeds[0], a.reuse, None,
+                                                      "large", "inward")
+        ifuts = {s: pool.submit(tension_job, ex, "rt45", s, a.reuse, None, "default", "inward") for s in a.seeds}
+        pfuts = {} if a.skip_calibration else {(p1, s): pool.submit(tension_job, ex, "rt45", s, a.reuse, (p1, 2.0))
+                                               for p1 in RT45_P1 for s in a.seeds}
         futs = {(c, s): pool.submit(tension_job, ex, c, s, a.reuse) for c, s in jobs}
         ofuts = {n: pool.submit(other, n) for n in extra}
         cfuts = {k: pool.submit(tension_job, ex, k[0], a.seeds[0], a.reuse, k[1]) for k in sweep}
@@ -218,9 +232,17 @@ def main():
         odirs = {k: f.result() for k, f in ofuts.items()}
         cdirs = {k: f.result() for k, f in cfuts.items()}
         ldirs = {k: f.result() for k, f in lfuts.items()}
+        idirs = {k: f.result() for k, f in ifuts.items()}
+        pdirs = {k: f.result() for k, f in pfuts.items()}
+        ildir = ilfut.result() if ilfut else None
 
     results = {c: {s: tension_result(dirs[(c, s)], c) for s in a.seeds} for c in CFGS}
     large = {s: tension_result(d, "rt45", "large") for s, d in ldirs.items()}
+    inward = {s: tension_result(d, "rt45", "default", "rt45_inward") for s, d in idirs.items()}
+    inward_large = {a.seeds[0]: tension_result(ildir, "rt45", "large", "rt45_inward")} if ildir else {}
+    if ildir:
+        shutil.copy(ildir / "out" / "rt45_inward_large_cracks.png", figdir / "rt45_inward_large_cracks.png")
+    p45 = {p1: {s: tension_result(pdirs[(p1, s)], "rt45") for s in a.seeds} for p1 in RT45_P1} if pdirs else {}
     if large:
         shutil.copy(ldirs[a.seeds[0]] / "out" / "rt45_large_cracks.png", figdir / "rt45_large_cracks.png")
     plot_curves(results, a.seeds, figdir / "load_displacement.png")
@@ -324,6 +346,8 @@ def main():
                   "crosses about two rings before it reaches the far edge (one at the default size).", "",
                   "![rt45 large cracks](validation/rt45_large_cracks.png)", "",
                   "Per seed: " + "; ".join(seed_line(s, large[s]) for s in a.seeds) + ".", ""]
+        if c == "rt45":
+            L += rt45_study(inward, inward_large, {DEFAULT_P[0]: results["rt45"], **p45})
     nm = {}
     if "nail" in odirs:
         sys.path.insert(0, str(EX / "nail"))
@@ -361,7 +385,11 @@ def main():
           f"crack from the notch in breaking order, share radial / along the rings, default size: "
           f"{zigzag_cells(results['rt45'])}" + (f"; paper size: {zigzag_cells(large)}" if large else "") + " | "
           + (f"paper size: {zigzag_verdict(large)}; default size: " if large else "")
-          + f"{zigzag_verdict(results['rt45'])} |"]
+          + f"{zigzag_verdict(results['rt45'])} |",
+          "| RT45 zig-zag, rings turned (`-var rings inward`) | default size: " + zigzag_cells(inward)
+          + (f"; paper size, seed {a.seeds[0]}: {zigzag_cells(inward_large)}" if inward_large else "") + " | "
+          + (f"paper size: {zigzag_verdict(inward_large)}; default size: " if inward_large else "")
+          + f"{zigzag_verdict(inward)} |"]
     if "nail" in odirs:
         L.append(f"| nail: cracks mainly tangential | {100 * np.nanmean(nm_t):.0f} ± {100 * np.nanstd(nm_t, ddof=1):.0f} % of the "
                  f"broken walls outside the contact zone ({', '.join(map(str, nm_out))}) within 45° of T, "
@@ -401,7 +429,7 @@ def zigzag_cells(rs):
     names = ("early", "middle", "late")
     nseeds = sum(1 for r in rs.values() if r.get("phases_notch"))
     return (", ".join(f"{name} {r:.2f} / {t:.2f}" for name, (r, t) in zip(names, zigzag_phases(rs)))
-            + f" (mean over the {nseeds} seeds whose notch crack has 9 walls or more); damage starts at the notch: "
+            + f" (mean over the {nseeds} seed{'s' if nseeds != 1 else ''} whose notch crack has 9 walls or more); damage starts at the notch: "
             f"{np.mean([r['init_notch'] for r in rs.values()]):.2f} of the first 10 % of the breaks")
 
 
@@ -418,11 +446,41 @@ def zigzag_verdict(rs):
             + ", ".join(s for s, o in zip(said, ok) if not o) + " no") if any(ok) else "no"
 
 
+def rt45_study(inward, inward_large, by_p1):
+    """Markdown of the two RT45 checks of the missing deflection: the rings turned, and p1."""
+    L = ["#### RT45 with the rings turned (`-var rings inward`)", "",
+         "The same lattice turned by 180° (specimen tool `--beta 225`): the crack from the notch grows",
+         "towards the pith, crosses 0.25 mm of earlywood and meets the latewood face of the previous",
+         "ring at the ring border, where the density jumps from 300 to 1000 kg/m³. With the default",
+         "orientation (outward) it first climbs the gradual early-to-latewood transition of its own ring.",
+         "Both are RT45 specimens; the paper does not say which way its rings ran.", "",
+         "Per seed (default size): " + "; ".join(seed_line(s, r) for s, r in inward.items()) + ".", ""]
+    if inward_large:
+        (s, r), = inward_large.items()
+        L += [f"Paper size: {seed_line(s, r)}.", "",
+              "![rt45 inward large cracks](validation/rt45_inward_large_cracks.png)", ""]
+    L += ["#### RT45 against the debonding stress p1 (default size, every seed)", "",
+          "p1 is the lever between the two crack paths of the model: radial cracks peel the t walls,",
+          "cracks along the rings rupture the l walls of the earlywood. Sequence: the test of the",
+          "summary below (radial start, deflection along the rings, radial end) on the mean phases.", "",
+          "| p1 (MPa) | peak stress (MPa) | peel share | main crack to rings (°) | "
+          "crack from the notch: early / middle / late, radial / along the rings | sequence |",
+          "|---|---|---|---|---|---|"]
+    for p1, rs in sorted(by_p1.items()):
+        v = list(rs.values())
+        ph = "; ".join(f"{r:.2f} / {t:.2f}" for r, t in zigzag_phases(rs))
+        cells = [f"{p1 / 1e3:g}" + (" (decks)" if p1 == DEFAULT_P[0] else ""), fmt([r["peak_MPa"] for r in v], "{:.3f}"),
+                 fmt([r.get("peel_share", np.nan) for r in v], "{:.2f}"),
+                 fmt([r.get("angle_ring_deg", np.nan) for r in v], "{:.0f}"), ph or "too few walls", zigzag_verdict(rs)]
+        L.append("| " + " | ".join(cells) + " |")
+    return L + [""]
+
+
 def nail_discussion(nm, nc, t_mean, n_out):
     """What the nail numbers say (the text follows the measured numbers): nm, the first seed;
     t_mean, n_out: mean T share and walls outside the contact zone of all seeds; nc: the same
     deck with `-var crush yes` (bending rupture also under axial compression)."""
-    crush = (f"The same deck with `-var crush yes` (bending also ruptures walls under axial compression,",
+    crush = ("The same deck with `-var crush yes` (bending also ruptures walls under axial compression,",
              f"the criterion before 15 Dec 2026): {nc['n_broken']} broken walls, {nc['n_outside']} outside the",
              f"contact zone ({100 * nc['t_share']:.0f} % of those within 45° of T, RMS extent T/R = "
              f"{nc['anisotropy']:.2f}).")

@@ -262,3 +262,53 @@ def test_nail_small(tmp_path):
     assert np.median(r) < 200.0
     assert (d / "out" / "nail_cracks.png").is_file()
     _check_beam_dumps(d / "out", meta["counts"]["walls"], meta["counts"]["nodes"])
+
+
+def _thickness_along(d, stem, angle_deg, band_um=20.0):
+    """(distance from the notch tip, wall thickness) of the walls whose midpoints lie within
+    band_um of the ray from the notch tip at angle_deg (data file read with MDAnalysis)."""
+    import json
+    meta = json.loads((d / f"{stem}.json").read_text())
+    u = _read_universe(d / f"{stem}.data")
+    w_of_type = np.array(meta["bond_types"]["thickness_um"])
+    types = np.array([int(b.type) for b in u.bonds])
+    idx = u.bonds.indices
+    walls = types <= meta["bond_types"]["walls"][1]
+    mid = 0.5 * (u.atoms.positions[idx[walls, 0], :2] + u.atoms.positions[idx[walls, 1], :2])
+    tip = np.array([meta["notch"]["center_x_um"], meta["notch"]["depth_um"]])
+    e = np.array([np.cos(np.radians(angle_deg)), np.sin(np.radians(angle_deg))])
+    rel = mid - tip
+    s, off = rel @ e, np.abs(rel @ np.array([-e[1], e[0]]))
+    on = off < band_um
+    return meta, s[on], w_of_type[types[walls][on] - 1]
+
+
+def test_rt45_rings_inward(tmp_path):
+    """-var rings inward turns the RT45 lattice by 180 degrees (R along 225 degrees) and writes
+    its own files. Along the crack path from the notch tip (45 degrees, up the ligament) the
+    walls then thin out towards the ring border 0.25 ring widths away and jump to latewood
+    beyond it; outward (the default) they thicken gradually (eq. 5: rho 399 -> 458 kg/m3 from
+    0.2 to 0.3 mm; inward 301 -> 912). A value other than outward/inward stops with an ERROR
+    before any specimen is made."""
+    root = copy_examples(tmp_path, ["rt45_tension"])
+    d = root / "rt45_tension"
+    (d / "in.small").write_text(f'variable tool_args index "{SMALL}"\nvariable nsteps_max index 1000\n'
+                                "include in.rt45_tension\n")
+    bad = subprocess.run([LMP, "-in", "in.small", "-var", "rings", "sideways", "-log", "none"], cwd=d,
+                         capture_output=True, text=True, timeout=60, stdin=subprocess.DEVNULL)
+    assert bad.returncode != 0
+    assert "ERROR: -var rings must be outward or inward, got sideways" in bad.stdout + bad.stderr
+    assert not list(d.glob("rt45*.data"))
+    ratio = {}
+    for rings, stem, growth in (("outward", "rt45_default", 45.0), ("inward", "rt45_inward_default", 225.0)):
+        proc = subprocess.run([LMP, "-in", "in.small", "-var", "rings", rings, "-log", "none"], cwd=d,
+                              capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
+        assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
+        meta, s, w = _thickness_along(d, stem, 45.0)
+        assert meta["rings"]["growth_direction_deg"] == pytest.approx(growth)
+        assert meta["ring_tangent_angle_deg"] % 180.0 == pytest.approx(135.0)
+        before, after = w[(s > 150) & (s < 220)], w[(s > 280) & (s < 350)]
+        assert len(before) >= 3 and len(after) >= 3
+        ratio[rings] = after.mean() / before.mean()
+    assert 0.95 < ratio["outward"] < 1.4, ratio
+    assert ratio["inward"] > 2.0, ratio
