@@ -1,0 +1,50 @@
+"""The decision rules of examples/validate.py on synthetic run results with known answers:
+the p1 calibration rule (on the seed means) and the RT45 zig-zag verdict."""
+import sys
+
+import pytest
+
+from conftest import REPO
+
+sys.path.insert(0, str(REPO / "examples"))
+import validate  # noqa: E402
+
+
+def _res(tr_peel, rt_peel, rt_angle):
+    """res[(cfg, (p1, 2))] for every p1 of the multi-seed sweep: one list of seed results each."""
+    res = {}
+    for p in validate.CAL_ALL_SEEDS:
+        p1 = p[0]
+        res[("tr", p)] = [dict(peel_share=v) for v in tr_peel[p1]]
+        res[("rt", p)] = [dict(peel_share=v, angle_ring_deg=a) for v, a in zip(rt_peel[p1], rt_angle[p1])]
+    return res
+
+
+def test_calibration_pick_uses_seed_means():
+    # one seed fails at 4 MPa (0.44) but the mean passes; 5 MPa is the largest that passes
+    # on the means; RT fails below 3.5 MPa
+    tr = {5e3: [0.62, 0.57, 0.48], 4.5e3: [0.71, 0.70, 0.56], 4e3: [0.44, 0.61, 0.56],
+          3.5e3: [0.56, 0.88, 0.75], 3e3: [0.70, 0.80, 0.80]}
+    rt = {5e3: [0.06, 0.06, 0.30], 4.5e3: [0.09, 0.08, 0.31], 4e3: [0.10, 0.10, 0.46],
+          3.5e3: [0.16, 0.22, 0.43], 3e3: [0.27, 0.35, 0.40]}
+    ang = {p1: [5.0, 5.0, 5.0] for p1 in tr}
+    assert validate.calibration_pick(_res(tr, rt, ang)) == 5e3
+    # TR's mean at 5 MPa below 0.5: the next value down
+    tr[5e3] = [0.50, 0.45, 0.48]
+    assert validate.calibration_pick(_res(tr, rt, ang)) == 4.5e3
+    # the RT crack leaves the rings at 4.5 MPa (mean angle 20 deg): 4 MPa
+    ang[4.5e3] = [20.0, 20.0, 20.0]
+    assert validate.calibration_pick(_res(tr, rt, ang)) == 4e3
+    # nothing qualifies
+    assert validate.calibration_pick(_res({p: [0.1] * 3 for p in tr}, rt, ang)) is None
+
+
+@pytest.mark.parametrize("phases, verdict", [
+    ([(0.8, 0.1), (0.2, 0.7), (0.9, 0.0)], "yes"),
+    ([(0.6, 0.1), (0.6, 0.2), (0.5, 0.1)], "partly: radial start, radial end yes; deflection along the rings no"),
+    ([(0.2, 0.6), (0.2, 0.5), (0.2, 0.4)], "partly: deflection along the rings yes; radial start, radial end no"),
+    ([(0.2, 0.6), (0.7, 0.1), (0.2, 0.4)], "no"),
+])
+def test_zigzag_verdict(phases, verdict):
+    rs = {s: dict(phases_notch=[dict(radial=r, along_rings=t) for r, t in phases]) for s in (1, 2)}
+    assert validate.zigzag_verdict(rs) == verdict
