@@ -105,6 +105,11 @@ def tension_job(ex, cfg, seed, reuse, p=None, size="default", rings="outward"):
     return run(d, f"in.{cfg}_tension", args)
 
 
+def seed_mean(rs, k):
+    """Mean of measure k over a list of seed results (NaN where missing)."""
+    return np.nanmean([r.get(k, np.nan) for r in rs])
+
+
 def calibration_table(res):
     """Markdown rows of the p1/p2 sweep; res[(cfg, p)] = [tension_result of each seed run]."""
     rows = ["| p1 (MPa) | p2 | seeds | RT peel share | RT crack angle to rings (°) | TR peel share | "
@@ -127,15 +132,15 @@ def calibration_pick(res):
     """The calibration rule on the seed means: the largest p1 (p2 = 2, every seed run) at which
     TR peels more than it ruptures (peel share > 0.5) while RT stays rupture-dominated (peel
     share < 0.3) with its crack along the rings (< 15°). None if no p1 qualifies."""
-    m = lambda rs, k: np.nanmean([r.get(k, np.nan) for r in rs])
-    ok = [p[0] for p in CAL_ALL_SEEDS if m(res[("tr", p)], "peel_share") > 0.5
-          and m(res[("rt", p)], "peel_share") < 0.3 and m(res[("rt", p)], "angle_ring_deg") < 15.0]
+    ok = [p[0] for p in CAL_ALL_SEEDS if seed_mean(res[("tr", p)], "peel_share") > 0.5
+          and seed_mean(res[("rt", p)], "peel_share") < 0.3 and seed_mean(res[("rt", p)], "angle_ring_deg") < 15.0]
     return max(ok) if ok else None
 
 
 def calibration_text(res, pick, nseeds):
     """What the sweep says about the decks' p1 (the text follows the numbers)."""
-    m = lambda c, p1, k: np.nanmean([r.get(k, np.nan) for r in res[(c, (p1, 2.0))]])
+    def m(c, p1, k):
+        return seed_mean(res[(c, (p1, 2.0))], k)
     if pick == DEFAULT_P[0]:
         return [f"On the means of the {nseeds} seeds the rule picks p1 = {pick / 1e3:g} MPa, the decks' value.", ""]
     first = [(p[0], res[("tr", p)][0].get("peel_share", np.nan)) for p in CAL_ALL_SEEDS]
