@@ -53,9 +53,9 @@ PAPER = {
 # choice run for every seed (CAL_ALL_SEEDS), the others for the first seed.
 SWEEP = [(10.0e3, 2.0), (5.0e3, 2.0), (4.5e3, 2.0), (4.0e3, 2.0), (3.5e3, 2.0), (3.0e3, 2.0), (3.5e3, 3.0)]
 CAL_ALL_SEEDS = [(5.0e3, 2.0), (4.5e3, 2.0), (4.0e3, 2.0), (3.5e3, 2.0), (3.0e3, 2.0)]
-DEFAULT_P = (3.5e3, 2.0)    # the decks' defaults (examples/common/tension.lmp)
+DEFAULT_P = (5.0e3, 2.0)    # the decks' defaults (examples/common/tension.lmp)
 # RT45 against p1 (p2 = 2), every seed, default size: where its crack path changes
-RT45_P1 = [5.0e3, 7.0e3]
+RT45_P1 = [3.5e3, 7.0e3]
 
 def commit():
     try:
