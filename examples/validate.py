@@ -7,8 +7,8 @@ usage: examples/validate.py [--seeds 4711 1234 777] [--jobs 2] [--work DIR] [--r
 Runs, in a scratch copy of examples/ (default build/validation_runs, tools/ linked):
 * the three notched tension decks (rt, tr, rt45) for every seed (default size), and rt45
   at the paper size (--size large);
-* rt45 with the rings turned (-var rings inward) for every seed, and at the paper size for
-  the first; rt45 at two more values of p1 for every seed (the checks of its zig-zag);
+* rt45 with the rings turned (-var rings inward) for every seed, at both sizes; rt45 at two
+  more values of p1 for every seed (the checks of its zig-zag);
 * examples/moduli (periodic blocks, homogenised moduli);
 * examples/nail (growing indenter) for every seed, and once with crush yes.
 Then measures, per run: peak load and nominal peak stress, displacement at the peak,
@@ -141,15 +141,18 @@ def calibration_text(res, pick, nseeds):
     """What the sweep says about the decks' p1 (the text follows the numbers)."""
     def m(c, p1, k):
         return seed_mean(res[(c, (p1, 2.0))], k)
-    if pick == DEFAULT_P[0]:
-        return [f"On the means of the {nseeds} seeds the rule picks p1 = {pick / 1e3:g} MPa, the decks' value.", ""]
     first = [(p[0], res[("tr", p)][0].get("peel_share", np.nan)) for p in CAL_ALL_SEEDS]
+    steps = np.sign(np.diff([v for _, v in first]))
+    mono = "" if (steps >= 0).all() or (steps <= 0).all() else "not "
+    if pick == DEFAULT_P[0]:
+        return [f"On the means of the {nseeds} seeds the rule picks p1 = {pick / 1e3:g} MPa, the decks' value.",
+                f"For the first seed alone the TR peel share is {mono}monotonic in p1 (" + ", ".join(
+                    f"{v:.2f} at {p1 / 1e3:g}" for p1, v in first) + " MPa); the decks' former 3.5 MPa was",
+                "chosen on that seed, before this sweep ran every seed.", ""]
     said = (f"the rule picks p1 = {pick / 1e3:g} MPa" if pick else "no p1 of the sweep meets the rule")
     vals = [DEFAULT_P[0]] + ([pick] if pick else [])
-    return [f"On the means of the {nseeds} seeds {said}; the decks use {DEFAULT_P[0] / 1e3:g} MPa. That value",
-            "was chosen from hand runs of the first seed at 4 and 3.5 MPa after the loading became",
-            "quasi-static (4 MPa: TR peel share 0.44); the higher values were not run again then. For",
-            "one seed the TR peel share is not monotonic in p1: " + ", ".join(
+    return [f"On the means of the {nseeds} seeds {said}; the decks use {DEFAULT_P[0] / 1e3:g} MPa. For",
+            "the first seed the TR peel share is " + ", ".join(
                 f"{v:.2f} at {p1 / 1e3:g}" for p1, v in first) + " MPa. Means over the seeds: " + "; ".join(
                 f"{p1 / 1e3:g} MPa: TR {m('tr', p1, 'peel_share'):.2f}, RT {m('rt', p1, 'peel_share'):.2f}, "
                 f"RT crack {m('rt', p1, 'angle_ring_deg'):.0f}° to the rings" for p1 in vals) + ".",
@@ -255,9 +258,9 @@ def main():
         # the long paper-size runs first, so that the short ones fill the gaps
         lfuts = {} if a.skip_large else {s: pool.submit(tension_job, ex, "rt45", s, a.reuse, None, "large")
                                           for s in a.seeds}
-        # RT45 with the rings turned (-var rings inward): every seed, and the first at the paper size
-        ilfut = None if a.skip_large else pool.submit(tension_job, ex, "rt45", a.seeds[0], a.reuse, None,
-                                                      "large", "inward")
+        # RT45 with the rings turned (-var rings inward): every seed, both sizes
+        ilfuts = {} if a.skip_large else {s: pool.submit(tension_job, ex, "rt45", s, a.reuse, None, "large", "inward")
+                                           for s in a.seeds}
         ifuts = {s: pool.submit(tension_job, ex, "rt45", s, a.reuse, None, "default", "inward") for s in a.seeds}
         pfuts = {} if a.skip_calibration else {(p1, s): pool.submit(tension_job, ex, "rt45", s, a.reuse, (p1, 2.0))
                                                for p1 in RT45_P1 for s in a.seeds}
@@ -270,14 +273,14 @@ def main():
         ldirs = {k: f.result() for k, f in lfuts.items()}
         idirs = {k: f.result() for k, f in ifuts.items()}
         pdirs = {k: f.result() for k, f in pfuts.items()}
-        ildir = ilfut.result() if ilfut else None
+        ildirs = {k: f.result() for k, f in ilfuts.items()}
 
     results = {c: {s: tension_result(dirs[(c, s)], c) for s in a.seeds} for c in CFGS}
     large = {s: tension_result(d, "rt45", "large") for s, d in ldirs.items()}
     inward = {s: tension_result(d, "rt45", "default", "rt45_inward") for s, d in idirs.items()}
-    inward_large = {a.seeds[0]: tension_result(ildir, "rt45", "large", "rt45_inward")} if ildir else {}
-    if ildir:
-        shutil.copy(ildir / "out" / "rt45_inward_large_cracks.png", figdir / "rt45_inward_large_cracks.png")
+    inward_large = {s: tension_result(d, "rt45", "large", "rt45_inward") for s, d in ildirs.items()}
+    if ildirs:
+        shutil.copy(ildirs[a.seeds[0]] / "out" / "rt45_inward_large_cracks.png", figdir / "rt45_inward_large_cracks.png")
     p45 = {p1: {s: tension_result(pdirs[(p1, s)], "rt45") for s in a.seeds} for p1 in RT45_P1} if pdirs else {}
     if large:
         shutil.copy(ldirs[a.seeds[0]] / "out" / "rt45_large_cracks.png", figdir / "rt45_large_cracks.png")
@@ -300,7 +303,8 @@ def main():
          "(was 5 MPa with the full force): TR peeling now dominates, TR peaks fell (below).",
          "Later on 15 Dec 2026 the loading became quasi-static as measured below: drag 10 instead of",
          "50 pg/µs, pull 0.1 instead of 0.2 µm/µs (0.04 at the paper size), a smooth 30 µs velocity ramp",
-         "(doc/paper_deviations.md), and p1 = 3.5 MPa (see the calibration below). Column",
+         "(doc/paper_deviations.md). p1 = 5 MPa since then: the calibration rule on the means of the",
+         "three seeds (below); the decks had 3.5 MPa, chosen on the first seed alone, for some hours. Column",
          "'held/pulled': the ratio of the two loading points' loads on the rise to the peak. Under the",
          "former protocol the pulled end carried about 15 % more than the held one in TR and RT45",
          "(0.85 on the default RT45 specimen): the drag of the moving nodes, which raised their peaks.",
@@ -422,12 +426,13 @@ def main():
           f"| RT45: radial start, deflection along the rings, sudden radial failure (zig-zag) | "
           f"crack from the notch in breaking order, share radial / along the rings, default size: "
           f"{zigzag_cells(results['rt45'])}" + (f"; paper size: {zigzag_cells(large)}" if large else "") + " | "
-          + (f"paper size: {zigzag_verdict(large)}; default size: " if large else "")
-          + f"{zigzag_verdict(results['rt45'])} |",
+          + (f"paper size: {zigzag_verdict(large)} ({zigzag_count(large)}); default size: " if large else "")
+          + f"{zigzag_verdict(results['rt45'])} ({zigzag_count(results['rt45'])}) |",
           "| RT45 zig-zag, rings turned (`-var rings inward`) | default size: " + zigzag_cells(inward)
-          + (f"; paper size, seed {a.seeds[0]}: {zigzag_cells(inward_large)}" if inward_large else "") + " | "
-          + (f"paper size: {zigzag_verdict(inward_large)}; default size: " if inward_large else "")
-          + f"{zigzag_verdict(inward)} |"]
+          + (f"; paper size: {zigzag_cells(inward_large)}" if inward_large else "") + " | "
+          + (f"paper size: {zigzag_verdict(inward_large)} ({zigzag_count(inward_large)}); default size: "
+             if inward_large else "")
+          + f"{zigzag_verdict(inward)} ({zigzag_count(inward)}) |"]
     if "nail" in odirs:
         L.append(f"| nail: cracks mainly tangential | {100 * np.nanmean(nm_t):.0f} ± {100 * np.nanstd(nm_t, ddof=1):.0f} % of the "
                  f"broken walls outside the contact zone ({', '.join(map(str, nm_out))}) within 45° of T, "
@@ -484,6 +489,12 @@ def zigzag_verdict(rs):
             + ", ".join(s for s, o in zip(said, ok) if not o) + " no") if any(ok) else "no"
 
 
+def zigzag_count(rs):
+    """How many seeds show the whole sequence on their own."""
+    n = sum(zigzag_verdict({s: r}) == "yes" for s, r in rs.items())
+    return f"the whole sequence in {n} of the {len(rs)} seeds alone"
+
+
 def rt45_study(inward, inward_large, by_p1):
     """Markdown of the two RT45 checks of the missing deflection: the rings turned, and p1."""
     L = ["#### RT45 with the rings turned (`-var rings inward`)", "",
@@ -494,9 +505,9 @@ def rt45_study(inward, inward_large, by_p1):
          "Both are RT45 specimens; the paper does not say which way its rings ran.", "",
          "Per seed (default size): " + "; ".join(seed_line(s, r) for s, r in inward.items()) + ".", ""]
     if inward_large:
-        (s, r), = inward_large.items()
-        L += [f"Paper size: {seed_line(s, r)}.", "",
-              "![rt45 inward large cracks](validation/rt45_inward_large_cracks.png)", ""]
+        L += ["Paper size: " + "; ".join(f"{seed_line(s, r)} (sequence: {zigzag_verdict({s: r})})"
+                                         for s, r in inward_large.items()) + ".", "",
+              f"![rt45 inward large cracks](validation/rt45_inward_large_cracks.png) (seed {next(iter(inward_large))})", ""]
     L += ["#### RT45 against the debonding stress p1 (default size, every seed)", "",
           "p1 is the lever between the two crack paths of the model: radial cracks peel the t walls,",
           "cracks along the rings rupture the l walls of the earlywood. Sequence: the test of the",

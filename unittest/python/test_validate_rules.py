@@ -48,3 +48,14 @@ def test_calibration_pick_uses_seed_means():
 def test_zigzag_verdict(phases, verdict):
     rs = {s: dict(phases_notch=[dict(radial=r, along_rings=t) for r, t in phases]) for s in (1, 2)}
     assert validate.zigzag_verdict(rs) == verdict
+
+
+def test_zigzag_count_per_seed():
+    # the seed mean can pass while no single seed does, and the other way round
+    zz = [(0.8, 0.1), (0.2, 0.7), (0.9, 0.0)]
+    flat = [(0.6, 0.1), (0.6, 0.2), (0.5, 0.1)]
+    rs = {1: dict(phases_notch=[dict(radial=r, along_rings=t) for r, t in zz]),
+          2: dict(phases_notch=[dict(radial=r, along_rings=t) for r, t in flat]),
+          3: dict(phases_notch=[])}
+    assert validate.zigzag_count(rs) == "the whole sequence in 1 of the 3 seeds alone"
+    assert validate.zigzag_verdict({3: rs[3]}) == "no data"
