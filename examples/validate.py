@@ -17,8 +17,8 @@ crack direction relative to the load and to the rings, tortuosity, peeling share
 and writes the markdown report with the paper's observations beside the numbers.
 --reuse skips runs whose outputs are already in the work directory.
 All runs together (calibration sweep over the seeds, nail over the seeds, RT45 at the paper size
-and turned) took about 41 min on 2 cores (15 Dec 2026); the four paper-size runs are the longest
-(17-20 min each, two at a time).
+and turned) took about 41 min on 2 cores with four paper-size runs (15 Dec 2026); with the six
+of now (both ring orientations for every seed, 12-17 min each, two at a time) expect about 55 min.
 """
 import argparse
 import json
@@ -520,7 +520,8 @@ def rt45_study(inward, inward_large, by_p1):
         ph = "; ".join(f"{r:.2f} / {t:.2f}" for r, t in zigzag_phases(rs))
         cells = [f"{p1 / 1e3:g}" + (" (decks)" if p1 == DEFAULT_P[0] else ""), fmt([r["peak_MPa"] for r in v], "{:.3f}"),
                  fmt([r.get("peel_share", np.nan) for r in v], "{:.2f}"),
-                 fmt([r.get("angle_ring_deg", np.nan) for r in v], "{:.0f}"), ph or "too few walls", zigzag_verdict(rs)]
+                 fmt([r.get("angle_ring_deg", np.nan) for r in v], "{:.0f}"), ph or "too few walls",
+                 f"{zigzag_verdict(rs)} ({zigzag_count(rs)})"]
         L.append("| " + " | ".join(cells) + " |")
     return L + [""]
 
