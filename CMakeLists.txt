@@ -67,24 +67,15 @@ if(_rc)
   message(FATAL_ERROR "${_err}")
 endif()
 
-# The cached build is shared by every checkout on the machine: when it was last
-# configured for another checkout, drop its WOODBEAM objects, since make judges
-# by time stamps and the other checkout's files may be newer than ours.
-set(_owner_file ${LMP_BUILD}/woodbeam-checkout.txt)
-if(EXISTS ${_owner_file})
-  file(READ ${_owner_file} _owner)
-else()
-  set(_owner "")
+# The cached build is shared by every checkout on the machine: claim it for this one
+# (again before every build, in the lammps target below).
+execute_process(COMMAND bash ${CMAKE_SOURCE_DIR}/cmake/claim_cache.sh ${LMP_OVERLAY} ${LMP_BUILD} ${CMAKE_SOURCE_DIR}
+  RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
+if(_rc)
+  message(FATAL_ERROR "${_err}")
 endif()
-if(NOT _owner STREQUAL CMAKE_SOURCE_DIR)
-  file(GLOB_RECURSE _wb_objs ${LMP_BUILD}/CMakeFiles/lammps.dir/*.o)
-  list(FILTER _wb_objs INCLUDE REGEX "/WOODBEAM/[^/]*\\.o$")
-  if(_wb_objs)
-    file(REMOVE ${_wb_objs})
-    message(STATUS "WOODBEAM: cached build was used by ${_owner}: recompiling the WOODBEAM sources")
-  endif()
-  file(MAKE_DIRECTORY ${LMP_BUILD})
-  file(WRITE ${_owner_file} "${CMAKE_SOURCE_DIR}")
+if(_out)
+  message(STATUS "${_out}")
 endif()
 
 set(_lmp_args -DBUILD_MPI=on -DBUILD_SHARED_LIBS=on -DLAMMPS_EXCEPTIONS=on -DPKG_WOODBEAM=on
@@ -114,7 +105,8 @@ if(FLOCK)
   set(_lock ${FLOCK} ${WOODBEAM_CACHE_DIR}/lammps-20250204-${_key}/build.lock)
 endif()
 add_custom_target(lammps ALL
-  COMMAND ${_lock} ${CMAKE_COMMAND} --build ${LMP_BUILD} --parallel ${NPROC}
+  COMMAND ${_lock} bash ${CMAKE_SOURCE_DIR}/cmake/build_cached_lammps.sh ${LMP_OVERLAY} ${LMP_BUILD}
+          ${CMAKE_SOURCE_DIR} ${NPROC} ${CMAKE_COMMAND}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${LMP_BUILD}/python
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${LMP_ROOT}/python/lammps ${LMP_BUILD}/python/lammps
   COMMAND ${CMAKE_COMMAND} -E create_symlink ${LMP_BUILD}/liblammps.so ${LMP_BUILD}/python/lammps/liblammps.so

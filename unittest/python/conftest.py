@@ -35,6 +35,20 @@ def _env_from_build():
 _env_from_build()
 LMP = os.environ.get("WOODBEAM_LMP", shutil.which("lmp") or "lmp")
 MPIRUN = shutil.which("mpirun")
+
+
+def cache_owner(lmp=LMP):
+    """The checkout whose WOODBEAM sources the cached LAMMPS build holds (the cache is
+    shared by every checkout on the machine; cmake/claim_cache.sh), or None."""
+    f = Path(shutil.which(lmp) or lmp).resolve().parent / "woodbeam-checkout.txt"
+    return Path(f.read_text()).resolve() if f.is_file() else None
+
+
+def pytest_sessionstart(session):
+    owner = cache_owner()
+    if owner is not None and owner != REPO:
+        pytest.exit(f"WOODBEAM: {LMP} was last built for the checkout {owner}, not for {REPO}: "
+                    f"run 'cmake --build {REPO / 'build'}' (or scripts/build.sh) first", returncode=2)
 MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
            "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMPI_MCA_btl_vader_single_copy_mechanism": "none"}
 

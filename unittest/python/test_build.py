@@ -3,6 +3,7 @@ reuse, and one clear message for each way getting LAMMPS can fail."""
 import os
 import re
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -36,6 +37,52 @@ def test_plugin_loads_into_the_same_lammps(lmp):
     for style, names in STYLES.items():
         for n in names:
             assert (style, n) in listed, listed
+
+
+def _claim(ovl, bld, checkout):
+    return subprocess.run(["bash", str(REPO / "cmake" / "claim_cache.sh"), str(ovl), str(bld), str(checkout)],
+                          capture_output=True, text=True, timeout=60)
+
+
+def test_claim_cache_takes_the_build_from_a_deleted_checkout(tmp_path):
+    # the shared cache was last built by a checkout that no longer exists (e.g. a CI clone):
+    # the overlay must point at this checkout again and the stale WOODBEAM objects go
+    ovl, bld = tmp_path / "tree", tmp_path / "build"
+    (ovl / "src").mkdir(parents=True)
+    (ovl / "src" / "WOODBEAM").symlink_to(tmp_path / "gone" / "src" / "WOODBEAM")
+    wb_obj = bld / "CMakeFiles" / "lammps.dir" / "x" / "WOODBEAM" / "fix_gear.cpp.o"
+    core_obj = bld / "CMakeFiles" / "lammps.dir" / "x" / "BPM" / "bond_bpm.cpp.o"
+    for o in (wb_obj, core_obj):
+        o.parent.mkdir(parents=True)
+        o.write_text("o")
+    (bld / "woodbeam-checkout.txt").write_text(str(tmp_path / "gone"))
+    p = _claim(ovl, bld, REPO)
+    assert p.returncode == 0, p.stderr
+    assert (ovl / "src" / "WOODBEAM").resolve() == REPO / "src" / "WOODBEAM"
+    assert not wb_obj.exists() and core_obj.exists()
+    assert (bld / "woodbeam-checkout.txt").read_text() == str(REPO)
+    assert f"used by {tmp_path / 'gone'}" in p.stdout
+    # claimed again by the same checkout: nothing is dropped, nothing is said
+    wb_obj.write_text("o")
+    p = _claim(ovl, bld, REPO)
+    assert p.returncode == 0 and p.stdout == "" and wb_obj.exists()
+    # a checkout without sources is an error, and the claim is left alone
+    p = _claim(ovl, bld, tmp_path / "nothing")
+    assert p.returncode == 1 and "has no src/WOODBEAM" in p.stderr
+    assert (bld / "woodbeam-checkout.txt").read_text() == str(REPO)
+
+
+def test_suite_refuses_another_checkouts_build(tmp_path):
+    # an lmp whose cached build holds another checkout's styles: the suite stops at once
+    lmp = tmp_path / "lmp"
+    lmp.write_text("#!/bin/sh\n")
+    lmp.chmod(0o755)
+    (tmp_path / "woodbeam-checkout.txt").write_text(str(tmp_path / "elsewhere"))
+    p = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
+                        str(REPO / "unittest" / "python" / "test_validate_rules.py")],
+                       capture_output=True, text=True, timeout=120, env={**os.environ, "WOODBEAM_LMP": str(lmp)})
+    assert p.returncode == 2, p.stdout[-2000:]
+    assert f"last built for the checkout {tmp_path / 'elsewhere'}, not for {REPO}" in " ".join(p.stdout.split())
 
 
 def test_second_build_does_not_rebuild_lammps():
