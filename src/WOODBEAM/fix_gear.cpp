@@ -35,6 +35,9 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+using namespace FixConst;
+using MathConst::MY_PI;
+namespace Gear = WoodBeam::Gear;
 
 // the drag of fix viscous and viscous/sphere (-gamma v, -gamma omega) and the
 // constraint of fix enforce2d, in that order, on one atom
@@ -58,9 +61,6 @@ static inline void drag_and_2d(double *v, double *f, double *omega, double *torq
     torque[1] = 0.0;
   }
 }
-using namespace FixConst;
-using MathConst::MY_PI;
-namespace Gear = WoodBeam::Gear;
 
 static constexpr double RUNAWAY = 1.0;    // max |v| dt / radius and |omega| dt per step
 
