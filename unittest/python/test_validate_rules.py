@@ -59,3 +59,19 @@ def test_zigzag_count_per_seed():
           3: dict(phases_notch=[])}
     assert validate.zigzag_count(rs) == "the whole sequence in 1 of the 3 seeds alone"
     assert validate.zigzag_verdict({3: rs[3]}) == "no data"
+
+
+def test_calibration_text_says_the_pick_is_bounded_by_the_sweep():
+    tr = {p[0]: [0.6, 0.6, 0.6] for p in validate.CAL_ALL_SEEDS}
+    rt = {p[0]: [0.1, 0.1, 0.1] for p in validate.CAL_ALL_SEEDS}
+    ang = {p[0]: [5.0, 5.0, 5.0] for p in validate.CAL_ALL_SEEDS}
+    res = _res(tr, rt, ang)
+    top = max(p[0] for p in validate.CAL_ALL_SEEDS)
+    pick = validate.calibration_pick(res)
+    assert pick == top
+    # without a run above the multi-seed sweep nothing is said about the bound
+    assert not any("lies between" in line for line in validate.calibration_text(res, pick, 3))
+    res[("tr", (10e3, 2.0))] = [dict(peel_share=0.27)]
+    res[("rt", (10e3, 2.0))] = [dict(peel_share=0.0, angle_ring_deg=4.0)]
+    text = " ".join(validate.calibration_text(res, pick, 3))
+    assert f"lies between {top / 1e3:g} and 10 MPa" in text and "TR peel share 0.27" in text
