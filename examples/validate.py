@@ -69,8 +69,10 @@ def scratch(work):
     work.mkdir(parents=True, exist_ok=True)
     ex = work / "examples"
     ex.mkdir(exist_ok=True)
-    if not (work / "tools").exists():
-        os.symlink(REPO / "tools", work / "tools")
+    # always this checkout's tools (the link may be left by another checkout, or dangle)
+    if os.path.lexists(work / "tools"):
+        os.unlink(work / "tools")
+    os.symlink(REPO / "tools", work / "tools")
     if (ex / "common").exists():
         shutil.rmtree(ex / "common")
     shutil.copytree(EX / "common", ex / "common", ignore=shutil.ignore_patterns("__pycache__"))
