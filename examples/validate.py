@@ -18,7 +18,8 @@ and writes the markdown report with the paper's observations beside the numbers.
 --reuse skips runs whose outputs are already in the work directory.
 All runs together (calibration sweep over the seeds, nail over the seeds, RT45 at the paper size
 and turned) took about 41 min on 2 cores with four paper-size runs (15 Dec 2026); with the six
-of now (both ring orientations for every seed, 12-17 min each, two at a time) expect about 55 min.
+of now (both ring orientations for every seed, 12-17 min each, two at a time) expect well over an
+hour: a run stopped after 57 min had done everything but the calibration sweep and the moduli.
 """
 import argparse
 import json
