@@ -147,6 +147,7 @@ def calibration_text(res, pick, nseeds):
     first = [(p[0], res[("tr", p)][0].get("peel_share", np.nan)) for p in CAL_ALL_SEEDS]
     steps = np.sign(np.diff([v for _, v in first]))
     mono = "" if (steps >= 0).all() or (steps <= 0).all() else "not "
+    first_txt = ", ".join(f"{v:.2f} at {p1 / 1e3:g}" for p1, v in first) + " MPa"
     above = sorted(p[0] for p in SWEEP if p[1] == 2.0 and pick and p[0] > pick and ("tr", p) in res)
     bound = ([] if pick is None or pick < max(p[0] for p in CAL_ALL_SEEDS) or not above else
              [f"It is the largest p1 run on every seed; the next value of the sweep, {above[0] / 1e3:g} MPa (first seed),",
@@ -154,14 +155,13 @@ def calibration_text(res, pick, nseeds):
               f"in between were not run on RT and TR, so the rule's own value lies between {pick / 1e3:g} and {above[0] / 1e3:g} MPa."])
     if pick == DEFAULT_P[0]:
         return [f"On the means of the {nseeds} seeds the rule picks p1 = {pick / 1e3:g} MPa, the decks' value.", *bound,
-                f"For the first seed alone the TR peel share is {mono}monotonic in p1 (" + ", ".join(
-                    f"{v:.2f} at {p1 / 1e3:g}" for p1, v in first) + " MPa); the decks' former 3.5 MPa was",
+                f"For the first seed alone the TR peel share is {mono}monotonic in p1 ({first_txt}); "
+                "the decks' former 3.5 MPa was",
                 "chosen on that seed, before this sweep ran every seed.", ""]
     said = (f"the rule picks p1 = {pick / 1e3:g} MPa" if pick else "no p1 of the sweep meets the rule")
     vals = [DEFAULT_P[0]] + ([pick] if pick else [])
     return [f"On the means of the {nseeds} seeds {said}; the decks use {DEFAULT_P[0] / 1e3:g} MPa. For",
-            "the first seed the TR peel share is " + ", ".join(
-                f"{v:.2f} at {p1 / 1e3:g}" for p1, v in first) + " MPa. Means over the seeds: " + "; ".join(
+            f"the first seed the TR peel share is {first_txt}. Means over the seeds: " + "; ".join(
                 f"{p1 / 1e3:g} MPa: TR {m('tr', p1, 'peel_share'):.2f}, RT {m('rt', p1, 'peel_share'):.2f}, "
                 f"RT crack {m('rt', p1, 'angle_ring_deg'):.0f}° to the rings" for p1 in vals) + ".",
             *bound, *([] if pick is None else ["Moving the decks to the rule's value changes every run below; it is not done yet."]), ""]
