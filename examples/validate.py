@@ -182,6 +182,7 @@ def tension_result(d, cfg, size="default", stem=None):
     ring = meta["ring_tangent_angle_deg"]
     m = crack_metrics.metrics(cr, ring)
     m.update(crack_metrics.wall_families(cr, d / f"{spec}.data", ring))
+    m.update(crack_metrics.thick_wall_shares(cr, d / f"{spec}.data", meta))
     m["phases"] = crack_metrics.growth_phases(cr, ring)
     # the crack from the notch (the paper describes that one) and where the damage starts
     tip = notch_tip(meta)
@@ -385,6 +386,10 @@ def main():
         L.append(f"| {c.upper()} | " + " | ".join(
             str(sum(r.get(k, 0) for r in rs)) for k in ("t_rupture", "t_peel", "r_rupture", "r_peel")) + " |")
     L += [""]
+    L += latewood_text([(c.upper(), list(results[c].values())) for c in CFGS]
+                       + [("RT45, rings turned", list(inward.values()))]
+                       + ([("RT45, paper size", list(large.values()))] if large else [])
+                       + ([("RT45, paper size, rings turned", list(inward_large.values()))] if inward_large else []))
     for c in CFGS:
         rs = list(results[c].values())
         L += [f"### {c.upper()}", "", f"Paper: {PAPER[c]}.", "",
@@ -495,6 +500,40 @@ def zigzag_verdict(rs):
     said = ["radial start", "deflection along the rings", "radial end"]
     return ("partly: " + ", ".join(s for s, o in zip(said, ok) if o) + " yes; "
             + ", ".join(s for s, o in zip(said, ok) if not o) + " no") if any(ok) else "no"
+
+
+def latewood_text(groups):
+    """Markdown: where in the ring the walls break. groups = [(label, [tension_result, ...])];
+    the shares of the thickest walls (crack_metrics.thick_wall_shares) among all, peeled and
+    ruptured walls, per group, and the reading of the pooled numbers."""
+    thick = [r["thick_um"] for _, rs in groups for r in rs]
+    L = ["### Where in the ring the walls break", "",
+         f"Share of the thickest walls (the top 20 % of each specimen by thickness, w ≥ {min(thick):.1f}-{max(thick):.1f} µm:",
+         "the latewood) among all walls, among the peeled and among the ruptured walls",
+         "(`crack_metrics.thick_wall_shares`; mean ± standard deviation over the seeds).", "",
+         "| specimen | seeds | of all walls | of the peeled walls | of the ruptured walls |", "|---|---|---|---|---|"]
+    for label, rs in groups:
+        L.append(f"| {label} | {len(rs)} | " + " | ".join(
+            fmt([r[k] for r in rs], "{:.2f}").split(" (")[0] for k in ("thick_walls", "thick_peel", "thick_rupture")) + " |")
+    pooled = lambda k, n: (np.nansum([r[k] * r[n] for _, rs in groups for r in rs])
+                           / max(sum(r[n] for _, rs in groups for r in rs), 1))
+    w = np.mean([r["thick_walls"] for _, rs in groups for r in rs])
+    p, u = pooled("thick_peel", "n_peel"), pooled("thick_rupture", "n_rupture")
+    L += ["", f"Pooled over these runs the latewood holds {100 * p:.0f} % of the peeled and {100 * u:.0f} % of "
+          f"the ruptured walls, against {100 * w:.0f} % of all walls."]
+    if p > 1.5 * w and u < w:
+        L += ["So under the printed criteria the latewood is the weakest part of the ring against peeling and",
+              "never ruptures: the peel threshold p1 A is the same for every wall (the matrix is \"the same for",
+              "the whole wood material\"), while the axial pull of a wall at a given strain grows with its",
+              "thickness; the rupture thresholds are strains and rotations, which the stiff latewood walls reach",
+              "last. The radial segments of the RT45 cracks grow by peeling t walls, so the latewood does not",
+              "stop them at the early/latewood transition; the deflection along the transition that the paper",
+              "observes would need latewood that resists peeling. The model thickens the latewood walls only;",
+              "the flatter latewood cells of the paper's Fig. 2 (cell aspect ratio across the ring) are not",
+              "part of it."]
+    else:
+        L += ["Peeling does not concentrate in the latewood in these runs."]
+    return L + [""]
 
 
 def zigzag_count(rs):

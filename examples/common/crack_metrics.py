@@ -36,6 +36,11 @@ wall_families(cracks, data_file, ring_angle) counts the broken walls by family a
 mechanism: "t" walls lie within 45 deg of the ring tangent (woodspec's h walls, along T),
 "r" walls are the others (the l walls, 12 deg from R); wall directions from the
 reference positions in the LAMMPS data file.
+
+thick_wall_shares(cracks, data_file, meta) asks where in the ring the walls break: the
+share of the specimen's thickest walls (top 20 % by thickness, the latewood) among all
+walls, among the peeled and among the ruptured walls (thickness from the bond type and
+the specimen tool's JSON, `bond_types.thickness_um`).
 """
 import json
 import sys
@@ -195,6 +200,43 @@ def wall_families(cr, data_file, ring_angle):
     for fam, sel in (("t", along_t), ("r", ~along_t)):
         out[f"{fam}_rupture"] = int(((mech == 1) & sel).sum())
         out[f"{fam}_peel"] = int(((mech == 2) & sel).sum())
+    return out
+
+
+def data_walls(path, types):
+    """(type, atom1, atom2) rows of the Bonds section of a LAMMPS data file whose type lies in
+    types = [first, last] (the lattice walls; the ties to the loading points are left out)."""
+    lines = Path(path).read_text().splitlines()
+    k = next(n for n, l in enumerate(lines) if l.split()[:1] == ["Bonds"])
+    rows = []
+    for l in lines[k + 2:]:
+        if not l.strip():
+            break
+        rows.append([int(v) for v in l.split()[1:4]])
+    b = np.array(rows, dtype=int).reshape(-1, 3)
+    return b[(b[:, 0] >= types[0]) & (b[:, 0] <= types[1])]
+
+
+def thick_wall_shares(cr, data_file, meta, q=0.8):
+    """{"thick_um", "thick_walls", "thick_peel", "thick_rupture"}: the walls at least as thick
+    as the q-quantile of the specimen's wall thicknesses, as a share of all walls, of the
+    peeled and of the ruptured walls (NaN for a mechanism with no event)."""
+    bt = meta["bond_types"]
+    tw = np.asarray(bt["thickness_um"], dtype=float)
+    walls = data_walls(data_file, bt["walls"])
+    w_all = tw[walls[:, 0] - 1]
+    thick = float(np.quantile(w_all, q))
+    key = {(min(a, b), max(a, b)): t for t, a, b in walls}
+    out = dict(thick_um=thick, thick_walls=float((w_all >= thick).mean()),
+               thick_peel=float("nan"), thick_rupture=float("nan"))
+    if len(cr) == 0:
+        return out
+    ij = np.sort(cr[:, 2:4].astype(int), axis=1)
+    w = tw[np.array([key[(a, b)] for a, b in ij]) - 1]
+    mech = cr[:, 4].astype(int)
+    for m, name in ((2, "thick_peel"), (1, "thick_rupture")):
+        if (mech == m).any():
+            out[name] = float((w[mech == m] >= thick).mean())
     return out
 
 

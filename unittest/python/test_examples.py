@@ -171,6 +171,16 @@ def test_tension_files_mdanalysis(cfg, tension_runs):
     allf = crack_metrics.wall_families(fake, d / f"{spec}.data", meta["ring_tangent_angle_deg"])
     assert allf["t_rupture"] == meta["counts"]["walls_h"]
     assert allf["r_rupture"] == meta["counts"]["walls_l"]
+    # latewood shares: all walls ruptured -> the share among ruptures is the share among walls;
+    # peeling exactly the walls at or above the thickness cut -> 1
+    thick = crack_metrics.thick_wall_shares(cr, d / f"{spec}.data", meta)
+    assert 0.15 < thick["thick_walls"] < 0.3
+    everything = crack_metrics.thick_wall_shares(fake, d / f"{spec}.data", meta)
+    assert everything["thick_rupture"] == pytest.approx(thick["thick_walls"], rel=1e-12)
+    tw = np.array(meta["bond_types"]["thickness_um"])[walls[:, 1].astype(int) - 1]
+    only = fake[tw >= thick["thick_um"]].copy()
+    only[:, 4] = 2.0
+    assert crack_metrics.thick_wall_shares(only, d / f"{spec}.data", meta)["thick_peel"] == 1.0
     _check_beam_dumps(d / "out", meta["counts"]["walls"], meta["counts"]["nodes"])
 
 

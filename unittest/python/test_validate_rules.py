@@ -75,3 +75,22 @@ def test_calibration_text_says_the_pick_is_bounded_by_the_sweep():
     res[("rt", (10e3, 2.0))] = [dict(peel_share=0.0, angle_ring_deg=4.0)]
     text = " ".join(validate.calibration_text(res, pick, 3))
     assert f"lies between {top / 1e3:g} and 10 MPa" in text and "TR peel share 0.27" in text
+
+
+def _lw(walls, peel, rup, n_peel, n_rup):
+    return dict(thick_um=7.9, thick_walls=walls, thick_peel=peel, thick_rupture=rup, n_peel=n_peel, n_rupture=n_rup)
+
+
+def test_latewood_text_pools_by_event_counts_and_reads_the_numbers():
+    # pooled peel share (0.6*100 + 0.2*300) / 400 = 0.30, rupture (0*50 + 0.1*150) / 200 = 0.075
+    groups = [("A", [_lw(0.2, 0.6, 0.0, 100, 50)]), ("B", [_lw(0.2, 0.2, 0.1, 300, 150)])]
+    text = "\n".join(validate.latewood_text(groups))
+    assert "holds 30 % of the peeled and 8 % of the ruptured walls, against 20 % of all walls" in text
+    assert "Peeling does not concentrate" in text          # 0.30 < 1.5 * 0.20
+    groups[1] = ("B", [_lw(0.2, 0.55, 0.0, 300, 150)])     # (60 + 165) / 400 = 0.5625
+    text = "\n".join(validate.latewood_text(groups))
+    assert "holds 56 % of the peeled" in text and "resists peeling" in text
+    # a run without peels (NaN share, zero count) is left out of the pooled share
+    groups.append(("C", [_lw(0.2, float("nan"), 0.0, 0, 10)]))
+    assert "holds 56 % of the peeled" in "\n".join(validate.latewood_text(groups))
+    assert "| C | 1 | 0.20 | nan | 0.00 |" in "\n".join(validate.latewood_text(groups))
