@@ -203,18 +203,17 @@ def wall_families(cr, data_file, ring_angle):
     return out
 
 
-def data_walls(path, types):
-    """(type, atom1, atom2) rows of the Bonds section of a LAMMPS data file whose type lies in
-    types = [first, last] (the lattice walls; the ties to the loading points are left out)."""
-    lines = Path(path).read_text().splitlines()
-    k = next(n for n, l in enumerate(lines) if l.split()[:1] == ["Bonds"])
+def read_bonds(data):
+    """Bond list (id, type, i, j) of a LAMMPS data file."""
+    lines = Path(data).read_text().splitlines()
+    k = next(i for i, l in enumerate(lines) if l.strip() == "Bonds")
     rows = []
     for l in lines[k + 2:]:
-        if not l.strip():
+        p = l.split()
+        if not p:
             break
-        rows.append([int(v) for v in l.split()[1:4]])
-    b = np.array(rows, dtype=int).reshape(-1, 3)
-    return b[(b[:, 0] >= types[0]) & (b[:, 0] <= types[1])]
+        rows.append([int(v) for v in p[:4]])
+    return np.array(rows, dtype=np.int64)
 
 
 def thick_wall_shares(cr, data_file, meta, q=0.8):
@@ -223,7 +222,8 @@ def thick_wall_shares(cr, data_file, meta, q=0.8):
     peeled and of the ruptured walls (NaN for a mechanism with no event)."""
     bt = meta["bond_types"]
     tw = np.asarray(bt["thickness_um"], dtype=float)
-    walls = data_walls(data_file, bt["walls"])
+    b = read_bonds(data_file)[:, 1:]
+    walls = b[(b[:, 0] >= bt["walls"][0]) & (b[:, 0] <= bt["walls"][1])]   # not the ties
     w_all = tw[walls[:, 0] - 1]
     thick = float(np.quantile(w_all, q))
     key = {(min(a, b), max(a, b)): t for t, a, b in walls}

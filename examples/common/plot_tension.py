@@ -15,18 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
-
-def read_bonds(data):
-    """Bond list (id, type, i, j) of a LAMMPS data file."""
-    lines = Path(data).read_text().splitlines()
-    k = next(i for i, l in enumerate(lines) if l.strip() == "Bonds")
-    rows = []
-    for l in lines[k + 2:]:
-        p = l.split()
-        if not p:
-            break
-        rows.append([int(v) for v in p[:4]])
-    return np.array(rows, dtype=np.int64)
+from crack_metrics import read_bonds  # noqa: E402  (same folder)
 
 
 def read_dump_last(path):
