@@ -30,7 +30,7 @@ def cpp_functions(path):
             if re.match(r"\s*(namespace|extern)\b", line):
                 ns_depth += line.count("{") - line.count("}")
             elif not re.match(r"\s*(struct|class|enum|union)\b", line):
-                head = " ".join(lines[max(0, k - 4):k + 1])
+                head = " ".join(lines[max(0, k - 6):k + 1])
                 names = re.findall(r"([A-Za-z_~][\w:~]*)\s*\(", head)
                 names = [s for s in names if s not in ("if", "for", "while", "switch", "return", "sizeof")]
                 if names:
