@@ -34,7 +34,7 @@ def cpp_functions(path):
                 names = re.findall(r"([A-Za-z_~][\w:~]*)\s*\(", head)
                 names = [s for s in names if s not in ("if", "for", "while", "switch", "return", "sizeof")]
                 if names:
-                    scoped = [s for s in names if "::" in s]
+                    scoped = [s for s in names if "::" in s and not s.startswith("std::")]
                     start, name = k, (scoped or names)[0]
         depth += line.count("{") - line.count("}")
         if start is not None and depth == ns_depth:
