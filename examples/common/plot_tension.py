@@ -15,6 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
+import summary  # noqa: E402  (same folder)
 from crack_metrics import read_bonds  # noqa: E402  (same folder)
 
 
@@ -30,7 +31,7 @@ def read_dump_last(path):
     return cols, np.array(rows, dtype=float).reshape(len(rows), len(cols))
 
 
-def plot_load(spec, out):
+def plot_load(spec, out, title):
     d = np.genfromtxt(out / f"{spec}_load_displacement.csv", delimiter=",", names=True)
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.plot(d["disp_um"], d["stress_MPa"], "k-")
@@ -41,15 +42,14 @@ def plot_load(spec, out):
     ax2.plot(d["disp_um"], d["peels"], "b:", label="peeling")
     ax2.set_ylabel("broken beams")
     ax2.legend(loc="center right")
-    ip = int(np.argmax(d["load_nN"]))
-    ax.set_title(f"{spec}: peak {d['stress_MPa'][ip]:.3g} MPa ({d['load_nN'][ip] * 1e-3:.3g} uN/um) at {d['disp_um'][ip]:.3g} um")
+    ax.set_title(title, fontsize=9)
     fig.tight_layout()
     png = out / f"{spec}_load_displacement.png"
     fig.savefig(png, dpi=120)
     return png
 
 
-def plot_cracks(spec, out, data):
+def plot_cracks(spec, out, data, title):
     cols, nodes = read_dump_last(out / "nodes.final.dump")
     idc, xc, yc = cols.index("id"), cols.index("x"), cols.index("y")
     ids = nodes[:, idc].astype(np.int64)
@@ -78,7 +78,7 @@ def plot_cracks(spec, out, data):
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
     ax.legend(loc="upper right")
-    ax.set_title(f"{spec}: broken cell walls at the end of the run")
+    ax.set_title(f"{title}\nbroken cell walls at the end of the run", fontsize=10)
     fig.tight_layout()
     png = out / f"{spec}_cracks.png"
     fig.savefig(png, dpi=150)
@@ -87,8 +87,9 @@ def plot_cracks(spec, out, data):
 
 def main(spec, out):
     out = Path(out)
-    p1 = plot_load(spec, out)
-    p2 = plot_cracks(spec, out, f"{spec}.data")
+    title = f"{spec}: " + summary.headline(summary.tension(spec, out))
+    p1 = plot_load(spec, out, title)
+    p2 = plot_cracks(spec, out, f"{spec}.data", title)
     print(f"WOODBEAM: plots {p1} {p2}")
 
 

@@ -19,6 +19,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "common"))
 import crack_metrics  # noqa: E402
+import summary  # noqa: E402
 
 
 def metrics(deck, out=None, spec="nail_default"):
@@ -77,7 +78,7 @@ def plot(deck, out, spec="nail_default"):
     ax.set_xlabel("x = R (mm)")
     ax.set_ylabel("y = T (mm)")
     ax.legend(loc="upper right", fontsize=8)
-    ax.set_title("nail: broken cell walls (midpoints)")
+    ax.set_title(f"{spec}: " + summary.headline(summary.nail(spec, out)) + "\nbroken cell walls (midpoints)", fontsize=9)
     fig.tight_layout()
     fig.savefig(Path(out) / "nail_cracks.png", dpi=130)
 
@@ -86,6 +87,6 @@ if __name__ == "__main__":
     if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
     m = metrics(*sys.argv[1:])
-    plot(*sys.argv[1:3])
+    plot(*sys.argv[1:])
     print("WOODBEAM: " + describe(m))
     print(json.dumps(m))

@@ -88,7 +88,48 @@ def test_tension_outputs(cfg, tension_runs):
               f"out/{spec}_load_displacement.png", f"out/{spec}_cracks.png", "out/nodes.final.dump",
               "out/cracks.final.dump", f"out/{spec}.restart", "out/nodes.0.dump", "out/beams.0.dump"]:
         assert (d / f).is_file() and (d / f).stat().st_size > 0, f
-    assert f"WOODBEAM: {cfg} peak load" in text
+    _check_summary(d, text, spec, cfg)
+
+
+def _check_summary(d, text, spec, name):
+    """The last line of the run is the summary (examples/common/summary.py); its numbers, the
+    JSON beside the CSV and the CSV agree: peak = row of the largest load, nominal stress =
+    load / (specimen width x depth) of the specimen tool's JSON, counts = last row."""
+    import json
+    import re
+    sys.path.insert(0, str(EX / "common"))
+    from summary import sig3
+    lines = text.strip().splitlines()
+    last = [l for l in lines if l.startswith("WOODBEAM:")][-1]
+    # printed by LAMMPS itself: after its last output, and in the log
+    assert lines[-2:] == [last, lines[-1]] and lines[-1].startswith("Total wall time"), lines[-3:]
+    assert last in (d / "log.lammps").read_text().splitlines()
+    s = json.loads((d / "out" / f"{spec}_summary.json").read_text())
+    meta = json.loads((d / f"{spec}.json").read_text())
+    assert (s["spec"], s["seed"], s["lammps_version"]) == (spec, 4711, 20250204)
+    assert last.startswith(f"WOODBEAM: {name} ") and f"; out/{spec}_summary.json, {s['csv']}, plots " in last
+    for f in [s["csv"], *s["plots"], *s["restart"]]:
+        assert (d / f).is_file(), f
+    assert len(s["plots"]) >= 1
+    assert {f"out/{p}.*.dump" for p in ("nodes", "beams", "cracks")} <= set(s["dumps"])
+    assert all(list(d.glob(p)) for p in s["dumps"])
+    if s["kind"] == "nail":
+        rad = np.genfromtxt(d / s["csv"], delimiter=",", names=True)
+        assert (s["radius_um"], s["ruptures"], s["peels"]) == (rad["radius_um"][-1], rad["ruptures"][-1], rad["peels"][-1])
+        assert f"final radius {sig3(s['radius_um'])} um, {s['ruptures']} ruptures, {s['peels']} peels;" in last
+        return s
+    ld = np.genfromtxt(d / s["csv"], delimiter=",", names=True)
+    ip = np.flatnonzero(ld["load_nN"] == ld["load_nN"].max())[0]
+    w, depth = 1000.0 * meta["parameters"]["width_mm"], meta["parameters"]["depth_um"]
+    assert s["peak_load_nN"] == ld["load_nN"][ip] and s["disp_at_peak_um"] == ld["disp_um"][ip]
+    assert s["peak_stress_MPa"] == pytest.approx(ld["load_nN"][ip] / (w * depth) * 1e-3, rel=1e-12)
+    assert (s["width_um"], s["depth_um"]) == (w, depth)
+    assert (s["ruptures"], s["peels"]) == (ld["ruptures"][-1], ld["peels"][-1])
+    m = re.search(r" peak stress (\S+) MPa at (\S+) um displacement, (\d+) ruptures, (\d+) peels; ", last)
+    assert m, last
+    assert m.groups() == (sig3(s["peak_stress_MPa"]), sig3(s["disp_at_peak_um"]), str(s["ruptures"]), str(s["peels"]))
+    assert len(re.sub(r"[-.]|^0\.0*", "", m.group(1))) == 3      # 3 significant digits
+    return s
 
 
 @pytest.mark.parametrize("cfg", TENSION)
@@ -253,7 +294,7 @@ def test_nail_small(tmp_path):
                                 'variable tool_args index "--length 0.5 --width 0.5"\n'
                                 "variable r_max index 90\nvariable rate index 4\ninclude in.nail\n")
     text = _run(d, "in.small")
-    assert "WOODBEAM: nail radius" in text
+    _check_summary(d, text, "nail_small", "nail")
     rad = np.genfromtxt(d / "out" / "nail_small_radius.csv", delimiter=",", names=True)
     assert rad["radius_um"][-1] == pytest.approx(90.0, abs=1.0)
     assert np.all(np.diff(rad["radius_um"]) > 0)

@@ -1,0 +1,138 @@
+#!/usr/bin/python3
+"""Results at a glance: the one summary of a WOODBEAM run (tension or nail deck).
+
+usage: summary.py tension|nail SPEC OUTDIR [KEY=VALUE ...] [--include FILE]
+
+Reads OUTDIR/SPEC_load_displacement.csv (tension) or OUTDIR/SPEC_radius.csv (nail),
+writes OUTDIR/SPEC_summary.json and prints one line "WOODBEAM: ..." with the same
+numbers (3 significant digits), or with --include FILE writes a LAMMPS input that prints
+it (common/summary.lmp, the decks' last lines, includes it). KEY=VALUE pairs (preset,
+size, seed, width_um, depth_um, lammps_version, ...) go into the JSON as given by the
+deck (numbers as numbers). Paths are relative to the current directory (run_dir), the
+deck's.
+The plot titles of plot_tension.py and nail_metrics.py use headline() of the same dict.
+"""
+import argparse
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+# the deck's variable stress_mpa (common/tension.lmp), stated in the JSON
+STRESS_DEFINITION = ("nominal stress = load_nN / (width_um * depth_um) * 1e-3 MPa at the pulled loading "
+                     "point; width_um = the specimen's full width (not the ligament), depth_um = the 2D depth")
+
+
+def sig3(x):
+    """x with 3 significant digits, trailing zeros kept (0.450, 12.0, 1230)."""
+    x = float(f"{float(x):.3g}")
+    if x == 0.0 or not math.isfinite(x):
+        return "0.00" if x == 0.0 else str(x)
+    d = 2 - math.floor(math.log10(abs(x)))
+    return f"{x:.{d}f}" if d >= 0 else str(int(round(x, d)))
+
+
+def peak(ld):
+    """Peak of a tension load-displacement table (structured array of the CSV): the row of
+    the largest load_nN gives the peak load, nominal stress and displacement; the last row
+    the final counts of broken walls by mechanism."""
+    ip = int(np.argmax(ld["load_nN"]))
+    return dict(peak_load_nN=float(ld["load_nN"][ip]), peak_stress_MPa=float(ld["stress_MPa"][ip]),
+                disp_at_peak_um=float(ld["disp_um"][ip]), ruptures_at_peak=int(ld["ruptures"][ip]),
+                peels_at_peak=int(ld["peels"][ip]), ruptures=int(ld["ruptures"][-1]), peels=int(ld["peels"][-1]))
+
+
+def _value(v):
+    try:
+        return int(v)
+    except ValueError:
+        try:
+            return float(v)
+        except ValueError:
+            return v
+
+
+def _rel(p, run_dir):
+    p = Path(p).resolve()
+    return str(p.relative_to(run_dir) if p.is_relative_to(run_dir) else p)
+
+
+def _paths(csv, out, run_dir, plots):
+    """The run's output files that exist, relative to run_dir: CSV, plots, dump patterns
+    (one per file prefix), restart files."""
+    prefixes = sorted({p.name.split(".")[0] for p in out.glob("*.*.dump")})
+    return dict(run_dir=str(run_dir), csv=_rel(csv, run_dir),
+                plots=[_rel(out / p, run_dir) for p in plots if (out / p).is_file()],
+                dumps=[_rel(out / f"{p}.*.dump", run_dir) for p in prefixes],
+                restart=[_rel(p, run_dir) for p in sorted(out.glob("*.restart"))])
+
+
+def tension(spec, out, run_dir=".", **meta):
+    """Summary dict of a tension run: peak(), the stress definition, the paths."""
+    out, run_dir = Path(out), Path(run_dir).resolve()
+    csv = out / f"{spec}_load_displacement.csv"
+    ld = np.genfromtxt(csv, delimiter=",", names=True)
+    s = dict(kind="tension", spec=spec, **{k: _value(str(v)) for k, v in meta.items()}, **peak(ld),
+             stress_definition=STRESS_DEFINITION)
+    s.update(_paths(csv, out, run_dir, [f"{spec}_load_displacement.png", f"{spec}_cracks.png"]))
+    return s
+
+
+def nail(spec, out, run_dir=".", **meta):
+    """Summary dict of a nail run: final nail radius and counts (last row of the radius CSV).
+    The CSV has the indenter's energy, not a contact force (the net force of the centred
+    disc is ~0 by symmetry), so there is no peak force."""
+    out, run_dir = Path(out), Path(run_dir).resolve()
+    csv = out / f"{spec}_radius.csv"
+    rad = np.genfromtxt(csv, delimiter=",", names=True)
+    s = dict(kind="nail", spec=spec, **{k: _value(str(v)) for k, v in meta.items()},
+             radius_um=float(rad["radius_um"][-1]), indent_energy_max=float(rad["indent_energy"].max()),
+             ruptures=int(rad["ruptures"][-1]), peels=int(rad["peels"][-1]))
+    s.update(_paths(csv, out, run_dir, ["nail_cracks.png"]))
+    return s
+
+
+def headline(s):
+    """The numbers of a summary in words (3 significant digits): the plot titles and the line."""
+    counts = f"{s['ruptures']} ruptures, {s['peels']} peels"
+    if s.get("kind") == "nail":
+        return f"final radius {sig3(s['radius_um'])} um, {counts}"
+    return f"peak stress {sig3(s['peak_stress_MPa'])} MPa at {sig3(s['disp_at_peak_um'])} um displacement, {counts}"
+
+
+def line(s, json_path):
+    """The one summary line of a run (starts with "WOODBEAM:")."""
+    name = s.get("preset", s["kind"])
+    paths = f"{json_path}, {s['csv']}"
+    if s["plots"]:
+        paths += ", plots " + " ".join(s["plots"])
+    if s["dumps"]:
+        paths += ", dumps " + " ".join(s["dumps"])
+    return f"WOODBEAM: {name} {headline(s)}; {paths}"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("kind", choices=("tension", "nail"))
+    ap.add_argument("spec", metavar="SPEC")
+    ap.add_argument("out", metavar="OUTDIR")
+    ap.add_argument("meta", nargs="*", metavar="KEY=VALUE")
+    ap.add_argument("--include", metavar="FILE", help="instead of printing the line, write FILE, a LAMMPS input "
+                    "that prints it (the decks include it: then the line follows LAMMPS' own buffered screen "
+                    "output and goes into the log)")
+    a = ap.parse_args(argv)
+    if any("=" not in m for m in a.meta):
+        ap.error("metadata must be KEY=VALUE")
+    s = (tension if a.kind == "tension" else nail)(a.spec, a.out, **dict(m.split("=", 1) for m in a.meta))
+    json_path = Path(a.out) / f"{a.spec}_summary.json"
+    json_path.write_text(json.dumps(s, indent=1) + "\n")
+    text = line(s, json_path)
+    if a.include:
+        Path(a.include).write_text(f'print """{text}"""\n')
+    else:
+        print(text, flush=True)
+
+
+if __name__ == "__main__":
+    main()
