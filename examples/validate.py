@@ -36,6 +36,7 @@ EX = Path(__file__).resolve().parent
 REPO = EX.parent
 sys.path.insert(0, str(EX / "common"))
 import crack_metrics  # noqa: E402
+import summary  # noqa: E402
 
 LMP = os.environ.get("WOODBEAM_LMP", str(REPO / "build" / "lmp"))
 CFGS = ["rt", "tr", "rt45"]
@@ -177,7 +178,7 @@ def tension_result(d, cfg, size="default", stem=None):
     spec = f"{stem or cfg}_{size}"
     ld = np.genfromtxt(d / "out" / f"{spec}_load_displacement.csv", delimiter=",", names=True)
     meta = json.load(open(d / f"{spec}.json"))
-    ip = int(np.argmax(ld["load_nN"]))
+    pk = summary.peak(ld)
     cr = crack_metrics.read_cracks(d / "out" / "cracks.final.dump")
     ring = meta["ring_tangent_angle_deg"]
     m = crack_metrics.metrics(cr, ring)
@@ -192,9 +193,8 @@ def tension_result(d, cfg, size="default", stem=None):
     m["init_notch"] = crack_metrics.initiation_near(cr, tip, meta["notch"]["depth_um"])
     # load at the held end / at the pulled end on the rise to the peak (1 = quasi-static)
     balance = float(crack_metrics.rise_balance(ld).mean()) if "load_left_nN" in ld.dtype.names else np.nan
-    return dict(ld=ld, peak_nN=float(ld["load_nN"][ip]), peak_MPa=float(ld["stress_MPa"][ip]),
-                disp_peak_um=float(ld["disp_um"][ip]), final_ratio=float(ld["load_nN"][-1] / ld["load_nN"][ip]),
-                balance=balance, **m)
+    return dict(ld=ld, peak_nN=pk["peak_load_nN"], peak_MPa=pk["peak_stress_MPa"], disp_peak_um=pk["disp_at_peak_um"],
+                final_ratio=float(ld["load_nN"][-1] / pk["peak_load_nN"]), balance=balance, **m)
 
 
 def plot_curves(results, seeds, png):
