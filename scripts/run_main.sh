@@ -10,4 +10,4 @@ mkdir -p out
 "$BUILD/lmp" -in in.rt_tension -log out/log.lammps "$@" > out.screen 2>&1 || { tail -40 out.screen >&2; echo "WOODBEAM: run failed, see $PWD/out.screen" >&2; exit 1; }
 mv out.screen out/screen.txt
 grep "^WOODBEAM:" out/screen.txt
-echo "WOODBEAM: outputs in $PWD/out (log.lammps, *_load_displacement.csv/png, *_cracks.png, nodes/beams/cracks dumps for OVITO)"
+echo "WOODBEAM: outputs in $PWD/out (log.lammps, *_summary.json, *_load_displacement.csv/png, *_cracks.png, nodes/beams/cracks dumps for OVITO)"
