@@ -6,12 +6,15 @@
    off once, from its lower-ID end). Broken beams (negative type; compute
    bond/local lists them with zero state) are left out, so that a crack is a
    gap in the bonds OVITO draws from the file. The values come from bond_style
-   timoshenko's single().
-   Header, formats (%d for IDs and type, %g else; dump_modify format line /
-   int / float / N, colname, label) and buffer yes/no follow dump local.
+   timoshenko's single(), named by beam_output.h.
+   Header, formats (TAGINT_FORMAT for the atom IDs, %d for the type, %g else;
+   dump_modify format line / int / float / N, colname, label) and buffer yes/no
+   follow dump local.
 ------------------------------------------------------------------------- */
 
 #include "dump_beam.h"
+
+#include "beam_output.h"
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -29,9 +32,48 @@ using namespace LAMMPS_NS;
 static constexpr int ONEFIELD = 32;      // characters per value in the text buffer
 static constexpr int DELTA = 1048576;    // growth of the text buffer
 
-// names of bond_style timoshenko's single() extra values (svector), in order
-static const char *const STATE_NAMES[] = {"strain", "phi_i", "phi_j", "N", "V", "Mi", "Mj"};
-static constexpr int NSTATE = sizeof(STATE_NAMES) / sizeof(STATE_NAMES[0]);
+using WoodBeam::BEAM_OUTPUT_NAMES;
+using WoodBeam::NBEAM_OUTPUT;
+
+// the values dump beam adds to those of single()'s svector (sources < 0)
+static constexpr struct {
+  const char *name;
+  int source;
+} OWN_VALUES[] = {{"atom1", DumpBeam::ATOM1},
+                  {"atom2", DumpBeam::ATOM2},
+                  {"type", DumpBeam::TYPE},
+                  {"energy", DumpBeam::ENERGY}};
+
+static constexpr int UNKNOWN = -1000;
+
+// the source of a value keyword: one of OWN_VALUES, or its index in the svector
+static int value_source(const char *word)
+{
+  for (const auto &v : OWN_VALUES)
+    if (strcmp(word, v.name) == 0) return v.source;
+  for (int s = 0; s < NBEAM_OUTPUT; s++)
+    if (strcmp(word, BEAM_OUTPUT_NAMES[s]) == 0) return s;
+  return UNKNOWN;
+}
+
+// "atom1 atom2 ... Mj": the value keywords
+static std::string value_keywords()
+{
+  std::string list;
+  for (const auto &v : OWN_VALUES) list += std::string(list.empty() ? "" : " ") + v.name;
+  for (const char *name : BEAM_OUTPUT_NAMES) list += std::string(" ") + name;
+  return list;
+}
+
+// an integer format for the atom IDs: a plain %d (no length modifier) widened to
+// TAGINT_FORMAT, as dump custom does for its bigint columns
+static std::string tagint_format(const std::string &f)
+{
+  const auto pct = f.find('%');
+  const auto d = (pct == std::string::npos) ? pct : f.find('d', pct);
+  if (d == std::string::npos || strchr("hljztLq", f[d - 1])) return f;
+  return f.substr(0, d) + (TAGINT_FORMAT + 1) + f.substr(d + 1);
+}
 
 DumpBeam::DumpBeam(LAMMPS *lmp, int narg, char **arg) : Dump(lmp, narg, arg), label("ENTRIES")
 {
@@ -45,21 +87,11 @@ DumpBeam::DumpBeam(LAMMPS *lmp, int narg, char **arg) : Dump(lmp, narg, arg), la
   std::string fmt;
   for (int iarg = 5; iarg < narg; iarg++) {
     const char *a = arg[iarg];
-    int s;
-    if (strcmp(a, "atom1") == 0) s = ATOM1;
-    else if (strcmp(a, "atom2") == 0) s = ATOM2;
-    else if (strcmp(a, "type") == 0) s = TYPE;
-    else if (strcmp(a, "energy") == 0) s = ENERGY;
-    else {
-      s = 0;
-      while (s < NSTATE && strcmp(a, STATE_NAMES[s]) != 0) s++;
-      if (s == NSTATE)
-        error->all(FLERR, "Dump beam: unknown value {} (use atom1 atom2 type energy strain phi_i phi_j N V "
-                   "Mi Mj)", a);
-    }
+    const int s = value_source(a);
+    if (s == UNKNOWN) error->all(FLERR, "Dump beam: unknown value {} (use {})", a, value_keywords());
     source.push_back(s);
-    is_int.push_back(s == ATOM1 || s == ATOM2 || s == TYPE);
-    fmt += is_int.back() ? "%d " : "%g ";
+    kind.push_back((s == ATOM1 || s == ATOM2) ? TAG : (s == TYPE) ? INT : FLOAT);
+    fmt += (kind.back() == TAG) ? TAGINT_FORMAT " " : (kind.back() == INT) ? "%d " : "%g ";
     if (!columns_default.empty()) columns_default += " ";
     columns_default += a;
     key2col[a] = iarg - 5;
@@ -85,9 +117,9 @@ void DumpBeam::init_style()
 {
   if (force->bond == nullptr || !force->bond_match("timoshenko"))
     error->all(FLERR, "Dump beam requires bond_style timoshenko");
-  if (force->bond->single_extra < NSTATE)
-    error->all(FLERR, "Dump beam: the bond style gives {} state values, needs {}", force->bond->single_extra,
-               NSTATE);
+  if (force->bond->single_extra < NBEAM_OUTPUT)
+    error->all(FLERR, "Dump beam: the bond style gives {} state values, needs {}",
+               force->bond->single_extra, (int) NBEAM_OUTPUT);
   if (sort_flag && sortcol == 0) error->all(FLERR, "Dump beam cannot sort by atom ID");
 
   // column labels: defaults, or dump_modify colname
@@ -106,9 +138,10 @@ void DumpBeam::init_style()
   if ((int) words.size() < size_one) error->all(FLERR, "Dump_modify format line is too short: {}", format);
   for (int i = 0; i < size_one; i++) {
     if (format_column_user[i]) vformat[i] = format_column_user[i];
-    else if (is_int[i] && format_int_user) vformat[i] = format_int_user;
-    else if (!is_int[i] && format_float_user) vformat[i] = format_float_user;
+    else if (kind[i] != FLOAT && format_int_user) vformat[i] = format_int_user;
+    else if (kind[i] == FLOAT && format_float_user) vformat[i] = format_float_user;
     else vformat[i] = words[i];
+    if (kind[i] == TAG) vformat[i] = tagint_format(vformat[i]);
     vformat[i] += " ";
   }
 
@@ -241,8 +274,10 @@ int DumpBeam::convert_string(int n, double *mybuf)
     }
     for (int j = 0; j < size_one; j++, m++) {
       const int room = maxsbuf - offset;
-      if (is_int[j]) offset += snprintf(&sbuf[offset], room, vformat[j].c_str(), static_cast<tagint>(mybuf[m]));
-      else offset += snprintf(&sbuf[offset], room, vformat[j].c_str(), mybuf[m]);
+      const char *f = vformat[j].c_str();
+      if (kind[j] == TAG) offset += snprintf(&sbuf[offset], room, f, static_cast<tagint>(mybuf[m]));
+      else if (kind[j] == INT) offset += snprintf(&sbuf[offset], room, f, static_cast<int>(mybuf[m]));
+      else offset += snprintf(&sbuf[offset], room, f, mybuf[m]);
     }
     offset += snprintf(&sbuf[offset], maxsbuf - offset, "\n");
   }
@@ -258,8 +293,10 @@ void DumpBeam::write_data(int n, double *mybuf)
   int m = 0;
   for (int i = 0; i < n; i++) {
     for (int j = 0; j < size_one; j++, m++) {
-      if (is_int[j]) fprintf(fp, vformat[j].c_str(), static_cast<tagint>(mybuf[m]));
-      else fprintf(fp, vformat[j].c_str(), mybuf[m]);
+      const char *f = vformat[j].c_str();
+      if (kind[j] == TAG) fprintf(fp, f, static_cast<tagint>(mybuf[m]));
+      else if (kind[j] == INT) fprintf(fp, f, static_cast<int>(mybuf[m]));
+      else fprintf(fp, f, mybuf[m]);
     }
     fprintf(fp, "\n");
   }

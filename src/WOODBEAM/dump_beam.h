@@ -36,11 +36,14 @@ class DumpBeam : public Dump {
   int convert_string(int, double *) override;
   void write_data(int, double *) override;
 
- private:
+ public:
   // column sources: atom IDs, bond type, energy, or an entry of the bond's svector
   enum { ATOM1 = -1, ATOM2 = -2, TYPE = -3, ENERGY = -4 };
+
+ private:
+  enum Kind { TAG, INT, FLOAT };    // how a column is written: as tagint, int or double
   std::vector<int> source;
-  std::vector<bool> is_int;            // atom IDs and type: written as integers
+  std::vector<Kind> kind;
   std::vector<std::string> vformat;    // per-column format (with a trailing space)
   std::string columns_default, columns, label;
   int rows(bool fill);

@@ -22,21 +22,17 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
-#include "math_const.h"
 #include "memory.h"
 #include "update.h"
 
-#if __has_include("bond_timoshenko.h")
 #include "bond_timoshenko.h"
-#define WOODBEAM_HAVE_TIMOSHENKO 1
-#endif
+#include "planar_rotation.h"
 
 #include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
-using MathConst::MY_PI;
 namespace Gear = WoodBeam::Gear;
 
 // the drag of fix viscous and viscous/sphere (-gamma v, -gamma omega) and the
@@ -64,11 +60,26 @@ static inline void drag_and_2d(double *v, double *f, double *omega, double *torq
 
 static constexpr double RUNAWAY = 1.0;    // max |v| dt / radius and |omega| dt per step
 
-static bool is_keyword(const char *word)
+// the optional keywords, in the order of the doc; the parser switches on the index
+enum Keyword { KW_DISC, KW_SPHERE, KW_CHECK, KW_START, KW_OMEGA_MAX, KW_DAMP, KW_ENFORCE2D,
+               NKEYWORD };
+static constexpr const char *KEYWORDS[NKEYWORD] = {"disc",      "sphere", "check",    "start",
+                                                   "omega_max", "damp",   "enforce2d"};
+
+static int keyword_index(const char *word)
 {
-  for (const char *k : {"disc", "sphere", "check", "start", "omega_max", "damp", "enforce2d"})
-    if (strcmp(word, k) == 0) return true;
-  return false;
+  for (int k = 0; k < NKEYWORD; k++)
+    if (strcmp(word, KEYWORDS[k]) == 0) return k;
+  return -1;
+}
+
+// "a, b, ... or z"
+static std::string keyword_list()
+{
+  std::string list;
+  for (int k = 0; k < NKEYWORD; k++)
+    list += std::string(k == 0 ? "" : (k == NKEYWORD - 1 ? " or " : ", ")) + KEYWORDS[k];
+  return list;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -89,61 +100,7 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
                "and quat); atom style {} does not have them",
                atom->get_style());
 
-  int iarg = 3;
-  while (iarg < narg) {
-    if (strcmp(arg[iarg], "disc") == 0) {
-      inertia = 0.5;
-      iarg++;
-    } else if (strcmp(arg[iarg], "sphere") == 0) {
-      inertia = 0.4;
-      iarg++;
-    } else if (strcmp(arg[iarg], "check") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix gear check", error);
-      check_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (check_every < 0) error->all(FLERR, "Fix gear check interval must be >= 0 (0 = off)");
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "start") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix gear start", error);
-      if (strcmp(arg[iarg + 1], "zero") == 0) start_mode = START_ZERO;
-      else if (strcmp(arg[iarg + 1], "jerk") == 0) start_mode = START_JERK;
-      else
-        error->all(FLERR, "Fix gear start must be 'zero' or 'jerk', not '{}'", arg[iarg + 1]);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "omega_max") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix gear omega_max", error);
-      omega_max_user = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (omega_max_user <= 0.0) error->all(FLERR, "Fix gear omega_max must be > 0");
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "damp") == 0) {
-      // damp gamma_t gamma_r [group-ID]
-      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix gear damp", error);
-      gamma_t = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      gamma_r = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (!(gamma_t >= 0.0) || !(gamma_r >= 0.0) || !std::isfinite(gamma_t) ||
-          !std::isfinite(gamma_r))
-        error->all(FLERR,
-                   "Fix gear damp gamma_t and gamma_r must be finite and >= 0, not {} and {}",
-                   arg[iarg + 1], arg[iarg + 2]);
-      damp_flag = 1;
-      iarg += 3;
-      if (iarg < narg && !is_keyword(arg[iarg])) {
-        if (group->find(arg[iarg]) < 0)
-          error->all(FLERR,
-                     "Fix gear damp group '{}' does not exist (damp gamma_t gamma_r [group-ID])",
-                     arg[iarg]);
-        delete[] damp_group;
-        damp_group = utils::strdup(arg[iarg]);
-        iarg++;
-      }
-    } else if (strcmp(arg[iarg], "enforce2d") == 0) {
-      flag2d = 1;
-      iarg++;
-    } else
-      error->all(FLERR,
-                 "Unknown fix gear keyword '{}' (expected disc, sphere, check, start, "
-                 "omega_max, damp or enforce2d)",
-                 arg[iarg]);
-  }
+  for (int iarg = 3; iarg < narg;) iarg = parse_keyword(iarg, narg, arg);
 
   time_integrate = 1;
   create_attribute = 1;
@@ -159,6 +116,72 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
   for (int i = 0; i < atom->nlocal; i++) FixGear::set_arrays(i);
+}
+
+/* ----------------------------------------------------------------------
+   one optional keyword at arg[iarg] with its values; returns the index after them
+------------------------------------------------------------------------- */
+
+int FixGear::parse_keyword(int iarg, int narg, char **arg)
+{
+  const int key = keyword_index(arg[iarg]);
+  // number of values after the keyword (damp: the two required ones)
+  const int nval =
+      (key == KW_CHECK || key == KW_START || key == KW_OMEGA_MAX) ? 1 : (key == KW_DAMP ? 2 : 0);
+  if (iarg + 1 + nval > narg)
+    utils::missing_cmd_args(FLERR, std::string("fix gear ") + arg[iarg], error);
+  const char *val = (nval > 0) ? arg[iarg + 1] : nullptr;
+  switch (key) {
+    case KW_DISC:
+      inertia = 0.5;
+      break;
+    case KW_SPHERE:
+      inertia = 0.4;
+      break;
+    case KW_CHECK:
+      check_every = utils::inumeric(FLERR, val, false, lmp);
+      if (check_every < 0) error->all(FLERR, "Fix gear check interval must be >= 0 (0 = off)");
+      break;
+    case KW_START:
+      if (strcmp(val, "zero") == 0) start_mode = START_ZERO;
+      else if (strcmp(val, "jerk") == 0) start_mode = START_JERK;
+      else
+        error->all(FLERR, "Fix gear start must be 'zero' or 'jerk', not '{}'", val);
+      break;
+    case KW_OMEGA_MAX:
+      omega_max_user = utils::numeric(FLERR, val, false, lmp);
+      if (omega_max_user <= 0.0) error->all(FLERR, "Fix gear omega_max must be > 0");
+      break;
+    case KW_DAMP:
+      return parse_damp(iarg + 1, narg, arg);
+    case KW_ENFORCE2D:
+      flag2d = 1;
+      break;
+    default:
+      error->all(FLERR, "Unknown fix gear keyword '{}' (expected {})", arg[iarg], keyword_list());
+  }
+  return iarg + 1 + nval;
+}
+
+// damp gamma_t gamma_r [group-ID], from gamma_t at arg[iarg]; returns the index after them
+int FixGear::parse_damp(int iarg, int narg, char **arg)
+{
+  gamma_t = utils::numeric(FLERR, arg[iarg], false, lmp);
+  gamma_r = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+  if (!(gamma_t >= 0.0) || !(gamma_r >= 0.0) || !std::isfinite(gamma_t) || !std::isfinite(gamma_r))
+    error->all(FLERR, "Fix gear damp gamma_t and gamma_r must be finite and >= 0, not {} and {}",
+               arg[iarg], arg[iarg + 1]);
+  damp_flag = 1;
+  iarg += 2;
+  if (iarg < narg && keyword_index(arg[iarg]) < 0) {
+    if (group->find(arg[iarg]) < 0)
+      error->all(FLERR, "Fix gear damp group '{}' does not exist (damp gamma_t gamma_r [group-ID])",
+                 arg[iarg]);
+    delete[] damp_group;
+    damp_group = utils::strdup(arg[iarg]);
+    iarg++;
+  }
+  return iarg;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -279,11 +302,10 @@ void FixGear::init_atom(int i)
   const double m = atom->rmass[i];
   const double r = atom->radius[i];
   const double *f = atom->f[i];
-  const double *q = atom->quat[i];
   s[AX] = f[0] * ftm2v / m;
   s[AY] = f[1] * ftm2v / m;
   s[BX] = s[BY] = s[CX] = s[CY] = 0.0;
-  s[TH] = 2.0 * atan2(q[3], q[0]);
+  s[TH] = WoodBeam::theta_from_quat(atom->quat[i]);
   s[TA] = atom->torque[i][2] * ftm2v / (inertia * m * r * r);
   s[TB] = s[TC] = 0.0;
   gflag[i] = (start_mode == START_JERK) ? 1 : 2;
@@ -309,11 +331,7 @@ void FixGear::initial_integrate(int /*vflag*/)
     Gear::predict(k, x[i][0], v[i][0], s[AX], s[BX], s[CX]);
     Gear::predict(k, x[i][1], v[i][1], s[AY], s[BY], s[CY]);
     Gear::predict(k, s[TH], omega[i][2], s[TA], s[TB], s[TC]);
-    const double h = 0.5 * s[TH];
-    quat[i][0] = cos(h);
-    quat[i][1] = 0.0;
-    quat[i][2] = 0.0;
-    quat[i][3] = sin(h);
+    WoodBeam::quat_from_theta(s[TH], quat[i]);
   }
 }
 
@@ -358,11 +376,7 @@ void FixGear::final_integrate()
     Gear::correct(k, ax, x[i][0], v[i][0], s[AX], s[BX], s[CX]);
     Gear::correct(k, ay, x[i][1], v[i][1], s[AY], s[BY], s[CY]);
     Gear::correct(k, at, s[TH], omega[i][2], s[TA], s[TB], s[TC]);
-    const double h = 0.5 * s[TH];
-    quat[i][0] = cos(h);
-    quat[i][1] = 0.0;
-    quat[i][2] = 0.0;
-    quat[i][3] = sin(h);
+    WoodBeam::quat_from_theta(s[TH], quat[i]);
   }
 
   // check every step at the start of a run and whenever dt is above the estimate:
@@ -431,7 +445,6 @@ void FixGear::stability_estimate()
     omega_max = omega_max_user;
     omega_source = "omega_max keyword";
   } else {
-#ifdef WOODBEAM_HAVE_TIMOSHENKO
     auto *bt = dynamic_cast<BondTimoshenko *>(force->bond);
     if (bt) {
       const double w2 = bt->omega_max_sq(inertia);
@@ -440,7 +453,6 @@ void FixGear::stability_estimate()
         omega_source = "Gershgorin bound of bond timoshenko";
       }
     }
-#endif
   }
 
   const double dt = update->dt;
@@ -498,16 +510,9 @@ void FixGear::sync_theta_with_quat()
   int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    double *s = state(i);
     if (gflag[i] == 0) continue;
-    const double h = 0.5 * s[TH];
-    const double c = cos(h), sn = sin(h);
-    const double *q = quat[i];
-    const double d1 = fabs(q[0] - c) + fabs(q[3] - sn);
-    const double d2 = fabs(q[0] + c) + fabs(q[3] + sn);
-    if (MIN(d1, d2) <= 1e-12) continue;
-    const double tq = 2.0 * atan2(q[3], q[0]);
-    s[TH] += remainder(tq - s[TH], 2.0 * MY_PI);
+    double *s = state(i);
+    s[TH] = WoodBeam::follow_quat(s[TH], quat[i]);
   }
 }
 

@@ -70,6 +70,8 @@ class FixGear : public Fix {
   int flag2d;                // 1 = zero v_z, f_z, omega_x,y, torque_x,y (fix enforce2d)
 
   double *state(int i) { return gstate + (bigint) i * NVAL; }
+  int parse_keyword(int, int, char **);
+  int parse_damp(int, int, char **);
   void init_atom(int);
   void damp_and_2d();
   void stability_estimate();

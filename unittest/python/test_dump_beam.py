@@ -3,6 +3,7 @@ compute property/local (the former per-beam dump of the decks), with one copy of
 data in memory: the same lines (column header aside; broken beams, which bond/local
 lists with zero state, left out) on 1 and 2 ranks, newton_bond on and off; exact integer
 atom IDs; clear errors. Also on 4 ranks (oversubscribed: atom migration between 4 subdomains)."""
+import re
 import sys
 
 import pytest
@@ -63,9 +64,7 @@ def test_same_rows_as_bond_local(tmp_path, np, newton):
     assert broken > 5, "no broken beam in the dumps: the test does not exercise them"
 
 
-def test_integer_ids_are_exact(tmp_path):
-    """Atom IDs above 1e6 are written as integers (dump local of property/local prints
-    its values with %g: 1000001 -> 1e+06)."""
+def write_big_ids(tmp_path):
     lines = ["big IDs", "", "3 atoms", "2 bonds", "1 atom types", "1 bond types", "",
              "-40 60 xlo xhi", "-40 40 ylo yhi", "-0.5 0.5 zlo zhi", "", "Atoms # bpm/sphere", ""]
     ids = [1000001, 1000002, 2345678]
@@ -73,7 +72,9 @@ def test_integer_ids_are_exact(tmp_path):
         lines.append(f"{i} 1 1 2.0 1.0 {x} 0.0 0")
     lines += ["", "Bonds", "", f"1 1 {ids[0]} {ids[1]}", f"2 1 {ids[1]} {ids[2]}", ""]
     (tmp_path / "d.data").write_text("\n".join(lines))
-    deck = """units micro
+
+
+BIG_IDS_DECK = """units micro
 dimension 2
 boundary f f p
 atom_style bpm/sphere
@@ -87,9 +88,15 @@ run 0
 # the reference state is stored at the first run: stretch beam 1-2 by 0.1 afterwards
 set atom 1000001 x -0.1
 dump d all beam 1 b.dump atom1 atom2 type strain energy
-run 0
+{modify}run 0
 """
-    run_lmp(deck, tmp_path)
+
+
+def test_integer_ids_are_exact(tmp_path):
+    """Atom IDs above 1e6 are written as integers (dump local of property/local prints
+    its values with %g: 1000001 -> 1e+06)."""
+    write_big_ids(tmp_path)
+    run_lmp(BIG_IDS_DECK.format(modify=""), tmp_path)
     rows = (tmp_path / "b.dump").read_text().splitlines()[9:]
     got = sorted((r.split()[0], r.split()[1], r.split()[2]) for r in rows)
     assert got == [("1000001", "1000002", "1"), ("1000002", "2345678", "1")]
@@ -97,6 +104,49 @@ run 0
     r12 = [r.split() for r in rows if r.split()[0] == "1000001"][0]
     assert float(r12[3]) == pytest.approx(0.01, rel=1e-9)
     assert float(r12[4]) == pytest.approx(0.5 * 2000.0 / 10.0 * 0.1 ** 2, rel=1e-9)
+
+
+def test_user_formats(tmp_path):
+    """dump_modify format int applies to the atom IDs (widened to TAGINT_FORMAT) and the
+    type, format float to the values, format N to one column."""
+    write_big_ids(tmp_path)
+    run_lmp(BIG_IDS_DECK.format(modify="dump_modify d format int %9d format float %.3f format 5 %.2e\n"),
+            tmp_path)
+    rows = (tmp_path / "b.dump").read_text().splitlines()[9:]
+    r12 = [r for r in rows if r.split()[0] == "1000001"][0]
+    assert r12 == "  1000001   1000002         1 0.010 1.00e+00 ", repr(r12)
+
+
+def beam_output_names():
+    """BEAM_OUTPUT_NAMES of src/WOODBEAM/beam_output.h, in order."""
+    text = (REPO / "src" / "WOODBEAM" / "beam_output.h").read_text()
+    body = re.search(r"BEAM_OUTPUT_NAMES\[NBEAM_OUTPUT\]\s*=\s*\{([^}]*)\}", text).group(1)
+    return re.findall(r'"([^"]+)"', body)
+
+
+def test_keywords_are_the_bond_style_table(tmp_path):
+    """dump beam accepts every name of beam_output.h (each as the column of that
+    svector entry: strain and N agree with the stretched beam), and its error for an
+    unknown value lists exactly its own four values and that table."""
+    names = beam_output_names()
+    assert names[0] == "strain" and len(names) == 7
+    write_big_ids(tmp_path)
+    deck = BIG_IDS_DECK.format(modify="").replace("atom1 atom2 type strain energy",
+                                                  "atom1 atom2 " + " ".join(names))
+    run_lmp(deck, tmp_path)
+    rows = (tmp_path / "b.dump").read_text().splitlines()
+    assert rows[8].split()[2:] == ["atom1", "atom2"] + names
+    r12 = [r.split() for r in rows[9:] if r.split()[0] == "1000001"][0]
+    vals = dict(zip(names, map(float, r12[2:])))
+    assert vals["strain"] == pytest.approx(0.01, rel=1e-9)
+    assert vals["N"] == pytest.approx(2000.0 * 0.01, rel=1e-9)    # EA strain, E A = 1000 * 2
+    res = run_lmp(BIG_IDS_DECK.format(modify="").replace("strain energy", "strain bogus"), tmp_path,
+                  check=False)
+    assert res.returncode == 1
+    msg = [e for e in res.errors() if "Dump beam: unknown value bogus" in e]
+    assert msg, res.text[-2000:]
+    listed = re.search(r"\(use ([^)]*)\)", msg[0]).group(1).split()
+    assert listed == ["atom1", "atom2", "type", "energy"] + names
 
 
 def test_requires_timoshenko(tmp_path):
