@@ -57,7 +57,7 @@ COLS = ["step", "time", "atom1", "atom2", "mechanism", "x", "y", "strain", "phi_
 def read_cracks(path):
     """(n, 14) array of the last snapshot of a cracks dump local file."""
     lines = Path(path).read_text().splitlines()
-    starts = [i for i, l in enumerate(lines) if l.startswith("ITEM: ENTRIES")]
+    starts = [i for i, l in enumerate(lines) if l.startswith(("ITEM: ENTRIES", "ITEM: BONDS"))]
     if not starts:
         return np.zeros((0, 14))
     s = starts[-1]

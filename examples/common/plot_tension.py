@@ -21,7 +21,7 @@ from crack_metrics import read_bonds  # noqa: E402  (same folder)
 def read_dump_last(path):
     """(columns, array) of the last snapshot of a dump custom/local file."""
     lines = Path(path).read_text().splitlines()
-    starts = [i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS") or l.startswith("ITEM: ENTRIES")]
+    starts = [i for i, l in enumerate(lines) if l.startswith(("ITEM: ATOMS", "ITEM: ENTRIES", "ITEM: BONDS"))]
     if not starts:
         return [], np.zeros((0, 0))
     s = starts[-1]

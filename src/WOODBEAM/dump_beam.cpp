@@ -7,7 +7,9 @@
    bond/local lists them with zero state) are left out, so that a crack is a
    gap in the bonds OVITO draws from the file. The values come from bond_style
    timoshenko's single(), named by beam_output.h.
-   Header, formats (TAGINT_FORMAT for the atom IDs, %d for the type, %g else;
+   Header: that of dump local, labelled BONDS and with OVITO's bond property
+   names for the atom IDs and type (OVITO opens it without a column mapping).
+   Formats (TAGINT_FORMAT for the atom IDs, %d for the type, %g else;
    dump_modify format line / int / float / N, colname, label) and buffer yes/no
    follow dump local.
 ------------------------------------------------------------------------- */
@@ -35,14 +37,18 @@ static constexpr int DELTA = 1048576;    // growth of the text buffer
 using WoodBeam::BEAM_OUTPUT_NAMES;
 using WoodBeam::NBEAM_OUTPUT;
 
-// the values dump beam adds to those of single()'s svector (sources < 0)
+// the values dump beam adds to those of single()'s svector (sources < 0), with their
+// column names: OVITO's standard bond properties (spaces left out, components after a
+// dot), which its LAMMPS dump local reader maps by name; the svector values keep their
+// keyword as column name
 static constexpr struct {
   const char *name;
   int source;
-} OWN_VALUES[] = {{"atom1", DumpBeam::ATOM1},
-                  {"atom2", DumpBeam::ATOM2},
-                  {"type", DumpBeam::TYPE},
-                  {"energy", DumpBeam::ENERGY}};
+  const char *column;
+} OWN_VALUES[] = {{"atom1", DumpBeam::ATOM1, "ParticleIdentifiers.A"},
+                  {"atom2", DumpBeam::ATOM2, "ParticleIdentifiers.B"},
+                  {"type", DumpBeam::TYPE, "BondType"},
+                  {"energy", DumpBeam::ENERGY, "energy"}};
 
 static constexpr int UNKNOWN = -1000;
 
@@ -54,6 +60,14 @@ static int value_source(const char *word)
   for (int s = 0; s < NBEAM_OUTPUT; s++)
     if (strcmp(word, BEAM_OUTPUT_NAMES[s]) == 0) return s;
   return UNKNOWN;
+}
+
+// the default column name of a value keyword
+static const char *column_name(const char *word)
+{
+  for (const auto &v : OWN_VALUES)
+    if (strcmp(word, v.name) == 0) return v.column;
+  return word;
 }
 
 // "atom1 atom2 ... Mj": the value keywords
@@ -75,7 +89,8 @@ static std::string tagint_format(const std::string &f)
   return f.substr(0, d) + (TAGINT_FORMAT + 1) + f.substr(d + 1);
 }
 
-DumpBeam::DumpBeam(LAMMPS *lmp, int narg, char **arg) : Dump(lmp, narg, arg), label("ENTRIES")
+// label BONDS: OVITO's dump local reader takes the rows for bonds
+DumpBeam::DumpBeam(LAMMPS *lmp, int narg, char **arg) : Dump(lmp, narg, arg), label("BONDS")
 {
   if (narg < 6) utils::missing_cmd_args(FLERR, "dump beam", error);
   if (atom->avec->bonds_allow == 0) error->all(FLERR, "Dump beam requires an atom style with bonds");
@@ -93,7 +108,7 @@ DumpBeam::DumpBeam(LAMMPS *lmp, int narg, char **arg) : Dump(lmp, narg, arg), la
     kind.push_back((s == ATOM1 || s == ATOM2) ? TAG : (s == TYPE) ? INT : FLOAT);
     fmt += (kind.back() == TAG) ? TAGINT_FORMAT " " : (kind.back() == INT) ? "%d " : "%g ";
     if (!columns_default.empty()) columns_default += " ";
-    columns_default += a;
+    columns_default += column_name(a);
     key2col[a] = iarg - 5;
   }
   size_one = (int) source.size();

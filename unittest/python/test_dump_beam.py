@@ -13,7 +13,9 @@ from conftest import MPIRUN, REPO, run_lmp
 sys.path.insert(0, str(REPO / "bench"))
 import common as C  # noqa: E402
 
-COLS = "atom1 atom2 strain phi_i phi_j N"
+# the header of dump beam ... atom1 atom2 strain phi_i phi_j N: OVITO's bond property names
+# for the atom IDs (test_dump_ovito.py)
+COLS = "ParticleIdentifiers.A ParticleIdentifiers.B strain phi_i phi_j N"
 
 
 def beam_files(out):
@@ -52,10 +54,11 @@ def test_same_rows_as_bond_local(tmp_path, np, newton):
         b = (outs["local"] / name).read_text().splitlines()
         types = [int(float(t)) for t in (outs["local"] / name.replace("beams", "types")).read_text().splitlines()[9:]]
         assert len(types) == len(b) - 9 > 0
-        assert a[8] == "ITEM: ENTRIES " + COLS and b[8].startswith("ITEM: ENTRIES c_bat[1]")
+        assert a[8] == "ITEM: BONDS " + COLS and b[8].startswith("ITEM: ENTRIES c_bat[1]")
         intact = [l for l, t in zip(b[9:], types) if t > 0]
         assert a[9:] == intact, name
-        assert a[:3] == b[:3] and a[4:8] == b[4:8] and int(a[3]) == len(intact)
+        assert a[:2] == b[:2] and a[4:8] == b[4:8] and int(a[3]) == len(intact)
+        assert a[2] == "ITEM: NUMBER OF BONDS" and b[2] == "ITEM: NUMBER OF ENTRIES"
         # the broken beams bond/local lists have zero state
         assert all(l.split()[2:] == ["0"] * 4 for l, t in zip(b[9:], types) if t < 0)
         broken = max(broken, sum(1 for t in types if t < 0))
@@ -117,6 +120,20 @@ def test_user_formats(tmp_path):
     assert r12 == "  1000001   1000002         1 0.010 1.00e+00 ", repr(r12)
 
 
+def test_header_default_and_user(tmp_path):
+    """Default header: label BONDS, OVITO's names for atom1 atom2 type, the keyword for
+    the other values; dump_modify label and colname (by keyword or number) replace them."""
+    write_big_ids(tmp_path)
+    run_lmp(BIG_IDS_DECK.format(modify=""), tmp_path)
+    head = (tmp_path / "b.dump").read_text().splitlines()
+    assert head[2] == "ITEM: NUMBER OF BONDS"
+    assert head[8] == "ITEM: BONDS ParticleIdentifiers.A ParticleIdentifiers.B BondType strain energy"
+    run_lmp(BIG_IDS_DECK.format(modify="dump_modify d label ENTRIES colname atom1 a1 colname 2 a2\n"), tmp_path)
+    head = (tmp_path / "b.dump").read_text().splitlines()
+    assert head[2] == "ITEM: NUMBER OF ENTRIES"
+    assert head[8] == "ITEM: ENTRIES a1 a2 BondType strain energy"
+
+
 def beam_output_names():
     """BEAM_OUTPUT_NAMES of src/WOODBEAM/beam_output.h, in order."""
     text = (REPO / "src" / "WOODBEAM" / "beam_output.h").read_text()
@@ -135,7 +152,7 @@ def test_keywords_are_the_bond_style_table(tmp_path):
                                                   "atom1 atom2 " + " ".join(names))
     run_lmp(deck, tmp_path)
     rows = (tmp_path / "b.dump").read_text().splitlines()
-    assert rows[8].split()[2:] == ["atom1", "atom2"] + names
+    assert rows[8].split()[2:] == ["ParticleIdentifiers.A", "ParticleIdentifiers.B"] + names
     r12 = [r.split() for r in rows[9:] if r.split()[0] == "1000001"][0]
     vals = dict(zip(names, map(float, r12[2:])))
     assert vals["strain"] == pytest.approx(0.01, rel=1e-9)

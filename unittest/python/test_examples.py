@@ -191,8 +191,9 @@ def _check_beam_dumps(out, walls, nodes):
     assert len(dumps) >= 2 and dumps[0].name == "beams.0.dump"
     for dump in dumps:
         lines = dump.read_text().splitlines()
-        k = lines.index(next(l for l in lines if l.startswith("ITEM: ENTRIES")))
-        assert lines[k].split()[2:] == ["atom1", "atom2", "strain", "phi_i", "phi_j", "N"]
+        k = lines.index(next(l for l in lines if l.startswith("ITEM: BONDS")))
+        assert lines[k].split()[2:] == ["ParticleIdentifiers.A", "ParticleIdentifiers.B", "strain", "phi_i",
+                                        "phi_j", "N"]
         rows = np.array([l.split() for l in lines[k + 1:]], dtype=float)
         assert int(lines[3]) == len(rows)
         ids = rows[:, :2].astype(int)
