@@ -383,91 +383,118 @@ def balance_owners(walls, n, ties=None, cap=2):
     return w
 
 
-def build(params):
-    """Build the specimen for ``params`` (a :class:`Params`; resolved here)."""
-    p = params.resolved()
-    lat = HexLattice.from_cell_size(p.cell_size_um, p.h_over_l, p.theta_deg)
-    ring = RingFunction(p.rho_min, p.ring_a, p.ring_b, p.ring_c)
-    beta = math.radians(p.beta_deg)
-    cell = max(lat.cell_size_t, lat.a1)
+# ---------------------------------------------------------------------------
+# build: lattice patch -> cut -> ring grading -> masses -> loading points -> summary
+
+@dataclass
+class _Patch:
+    """Lattice nodes and walls in the global frame (um) and what the outline keeps."""
+    outline: Outline
+    pos: np.ndarray
+    walls: np.ndarray
+    kind: np.ndarray
+    node_ok: np.ndarray
+    wall_ok: np.ndarray
+    ring_width: float          # effective ring width (um; ring-periodic in a periodic box)
+    box: tuple                 # None: around the atoms (_node_box)
+    periods: tuple             # lattice periods of the patch along (a1, a2)
+    notes: list
+
+
+@dataclass
+class _Grading:
+    """Ring position, density and thickness of every wall (eq. 5 and 6) and its bond type."""
+    x: np.ndarray              # relative ring position of the wall midpoints
+    rho: np.ndarray            # eq. 5 density (kg/m^3)
+    w: np.ndarray              # continuous thickness (um)
+    k: np.ndarray              # 0-based thickness bin
+    wq: np.ndarray             # quantised thickness (um)
+    type_w: np.ndarray         # thickness of every wall bond type
+    w_range: tuple             # thickness of the ring's density extremes (um)
+    qbound: float              # bound of the relative quantisation error
+    qerr: float                # largest relative quantisation error
+    normal: float              # ring growth direction (rad)
+    origin: np.ndarray         # point at relative ring position phase (um)
+
+
+def _periodic_patch(p, lat, cell):
+    """Whole lattice periods in a periodic box; R along x (beta 0) or along y (beta 90)."""
     L, W = p.length_mm * 1e3, p.width_mm * 1e3
     ring_w = p.ring_width_mm * 1e3
-    notes = []
-
-    if p.periodic:
-        # whole lattice periods; R along x (beta 0) or along y (beta 90)
-        if p.beta_deg == 0.0:
-            n1, n2 = max(2, round(L / lat.a1)), max(2, round(W / lat.a2))
-            L, W = n1 * lat.a1, n2 * lat.a2
-            L_R = L
-        else:
-            n1, n2 = max(2, round(W / lat.a1)), max(2, round(L / lat.a2))
-            L, W = n2 * lat.a2, n1 * lat.a1
-            L_R = W
-        outline = Outline(L, W)
-        lpos, walls, kind = lat.patch(0, n1, 0, n2, periodic=True)
-        if p.beta_deg == 0.0:
-            gpos = lpos.copy()
-        else:
-            gpos = np.stack([L - lpos[:, 1], lpos[:, 0]], axis=1)
-        n_rings = max(1, round(L_R / ring_w))
-        ring_w_eff = L_R / n_rings
-        if ring_w_eff <= cell:
-            raise SpecimenError(f"periodic ring width {ring_w_eff:.4g} um (box {L_R:.4g} um / {n_rings} rings) "
-                                f"is not larger than a cell")
-        if abs(ring_w_eff - ring_w) > 1e-9 * ring_w:
-            notes.append(f"ring width adjusted to {ring_w_eff:.6g} um ({n_rings} rings) to make the "
-                         f"periodic box ring-periodic")
-        node_mask = np.ones(len(gpos), bool)
-        wall_mask = np.ones(len(walls), bool)
-        box = ((0.0, L), (0.0, W))
-        lattice_periods = (int(n1), int(n2))
+    if p.beta_deg == 0.0:
+        n1, n2 = max(2, round(L / lat.a1)), max(2, round(W / lat.a2))
+        L, W = n1 * lat.a1, n2 * lat.a2
+        L_R = L
     else:
-        nd = (p.notch_depth_mm or 0.0) * 1e3
-        nw = (p.notch_width_mm or 0.0) * 1e3
-        outline = Outline(L, W, nd, nw if nd > 0 else 0.0, p.notch_shape)
-        C = outline.center
-        Rm = rotation(beta)
-        corners = np.array([[0, 0], [L, 0], [L, W], [0, W]], float) - C
-        lc = corners @ Rm          # row-vector form of R^T (global -> lattice)
-        i0 = math.floor(lc[:, 0].min() / lat.a1) - 1
-        i1 = math.ceil(lc[:, 0].max() / lat.a1) + 1
-        j0 = math.floor(lc[:, 1].min() / lat.a2) - 1
-        j1 = math.ceil(lc[:, 1].max() / lat.a2) + 1
-        lpos, walls, kind = lat.patch(i0, i1, j0, j1)
-        gpos = lpos @ Rm.T + C
-        node_mask = outline.inside(gpos)
-        # a wall must not cross the notch slot (possible for slots narrower than a
-        # wall); the rectangle is convex, so walls with both nodes inside are inside it
-        wall_mask = np.ones(len(walls), bool)
-        if outline.notch_depth > 0:
-            wall_mask = ~outline.segment_hits_notch(gpos[walls[:, 0]], gpos[walls[:, 1]])
-        ring_w_eff = ring_w
-        box = None
-        lattice_periods = (int(i1 - i0), int(j1 - j0))
-        del lpos
+        n1, n2 = max(2, round(W / lat.a1)), max(2, round(L / lat.a2))
+        L, W = n2 * lat.a2, n1 * lat.a1
+        L_R = W
+    lpos, walls, kind = lat.patch(0, n1, 0, n2, periodic=True)
+    gpos = lpos.copy() if p.beta_deg == 0.0 else np.stack([L - lpos[:, 1], lpos[:, 0]], axis=1)
+    n_rings = max(1, round(L_R / ring_w))
+    ring_w_eff = L_R / n_rings
+    if ring_w_eff <= cell:
+        raise SpecimenError(f"periodic ring width {ring_w_eff:.4g} um (box {L_R:.4g} um / {n_rings} rings) "
+                            f"is not larger than a cell")
+    notes = []
+    if abs(ring_w_eff - ring_w) > 1e-9 * ring_w:
+        notes.append(f"ring width adjusted to {ring_w_eff:.6g} um ({n_rings} rings) to make the "
+                     f"periodic box ring-periodic")
+    return _Patch(Outline(L, W), gpos, walls, kind, np.ones(len(gpos), bool), np.ones(len(walls), bool),
+                  ring_w_eff, ((0.0, L), (0.0, W)), (int(n1), int(n2)), notes)
 
-    n_alive, w_alive = prune(len(gpos), walls, node_mask, wall_mask)
+
+def _rotated_patch(p, lat, beta):
+    """The lattice rotated by beta about the specimen centre, covering the outline, and the
+    nodes and walls inside it."""
+    L, W = p.length_mm * 1e3, p.width_mm * 1e3
+    nd = (p.notch_depth_mm or 0.0) * 1e3
+    nw = (p.notch_width_mm or 0.0) * 1e3
+    outline = Outline(L, W, nd, nw if nd > 0 else 0.0, p.notch_shape)
+    C = outline.center
+    Rm = rotation(beta)
+    corners = np.array([[0, 0], [L, 0], [L, W], [0, W]], float) - C
+    lc = corners @ Rm          # row-vector form of R^T (global -> lattice)
+    i0 = math.floor(lc[:, 0].min() / lat.a1) - 1
+    i1 = math.ceil(lc[:, 0].max() / lat.a1) + 1
+    j0 = math.floor(lc[:, 1].min() / lat.a2) - 1
+    j1 = math.ceil(lc[:, 1].max() / lat.a2) + 1
+    lpos, walls, kind = lat.patch(i0, i1, j0, j1)
+    gpos = lpos @ Rm.T + C
+    del lpos
+    node_ok = outline.inside(gpos)
+    # a wall must not cross the notch slot (possible for slots narrower than a
+    # wall); the rectangle is convex, so walls with both nodes inside are inside it
+    wall_ok = np.ones(len(walls), bool)
+    if outline.notch_depth > 0:
+        wall_ok = ~outline.segment_hits_notch(gpos[walls[:, 0]], gpos[walls[:, 1]])
+    return _Patch(outline, gpos, walls, kind, node_ok, wall_ok, p.ring_width_mm * 1e3, None,
+                  (int(i1 - i0), int(j1 - j0)), [])
+
+
+def _cut(patch):
+    """Prune the patch (see prune) and renumber: (node positions, walls, wall kinds)."""
+    n_alive, w_alive = prune(len(patch.pos), patch.walls, patch.node_ok, patch.wall_ok)
     if n_alive.sum() < 4:
         raise SpecimenError("no lattice left after cutting (specimen too small?)")
     newid = np.cumsum(n_alive) - 1
-    pos = gpos[n_alive]
-    walls = newid[walls[w_alive]]
-    kind = kind[w_alive]
-    del gpos, n_alive, w_alive, newid
-    n_nodes, n_walls = len(pos), len(walls)
+    return patch.pos[n_alive], newid[patch.walls[w_alive]], patch.kind[w_alive]
 
-    # wall midpoints (minimum image for periodic boxes) and ring grading
+
+def _grade(p, lat, ring, patch, pos, walls):
+    """Ring position of the wall midpoints (minimum image in periodic boxes), eq. 5 density,
+    eq. 6 thickness and its quantisation into bond types."""
+    outline = patch.outline
     d = pos[walls[:, 1]] - pos[walls[:, 0]]
     if p.periodic:
-        d[:, 0] -= L * np.round(d[:, 0] / L)
-        d[:, 1] -= W * np.round(d[:, 1] / W)
+        d[:, 0] -= outline.L * np.round(d[:, 0] / outline.L)
+        d[:, 1] -= outline.W * np.round(d[:, 1] / outline.W)
     mid = pos[walls[:, 0]] + 0.5 * d
-    ring_normal = beta + math.radians(p.ring_tilt_deg)
+    ring_normal = math.radians(p.beta_deg) + math.radians(p.ring_tilt_deg)
     # ring origin: the notch tip of notched specimens (so the crack starts at the same
     # ring position for rt/tr/rt45), else the specimen centre
     ring_origin = outline.tip if outline.notch_depth > 0 else outline.center
-    wx = ring_position(mid, ring_origin, ring_normal, ring_w_eff, p.ring_phase)
+    wx = ring_position(mid, ring_origin, ring_normal, patch.ring_width, p.ring_phase)
     del mid, d
     rho = ring.density(wx)
     w = lat.thickness(rho / p.rho_c)
@@ -475,10 +502,13 @@ def build(params):
     w_lo, w_hi = float(lat.thickness(rlo / p.rho_c)), float(lat.thickness(rhi / p.rho_c))
     k, type_w_walls, qbound = quantise(w, w_lo, w_hi, p.ntypes)
     wq = type_w_walls[k]
-    n_wall_types = len(type_w_walls)
-    qerr = float(np.max(np.abs(wq - w) / w)) if n_walls else 0.0
+    qerr = float(np.max(np.abs(wq - w) / w)) if len(walls) else 0.0
+    return _Grading(wx, rho, w, k, wq, type_w_walls, (w_lo, w_hi), qbound, qerr, ring_normal, ring_origin)
 
-    # lumped mass and rotational inertia of the nodes
+
+def _lump_masses(p, lat, kind, wq, walls, n_nodes):
+    """Lumped mass (pg) and rotational inertia about z (pg um^2) of the nodes: half of
+    every wall's mass and inertia to each of its ends."""
     Lw = np.where(kind == WALL_H, lat.h, lat.l)
     rho_c = p.rho_c * KGM3
     if p.mass_model == "wall":
@@ -489,125 +519,206 @@ def build(params):
     Iw = half * (0.5 * Lw) ** 2 / 3.0
     mass = np.bincount(walls[:, 0], half, n_nodes) + np.bincount(walls[:, 1], half, n_nodes)
     inertia = np.bincount(walls[:, 0], Iw, n_nodes) + np.bincount(walls[:, 1], Iw, n_nodes)
-    del half, Iw
+    return mass, inertia
 
+
+@dataclass
+class _Atoms:
+    """Atoms and bonds of the data file: the nodes and walls, then the loading points and ties."""
+    pos: np.ndarray
+    atype: np.ndarray
+    mass: np.ndarray
+    inertia: np.ndarray
+    walls: np.ndarray          # oriented (balance_owners)
+    bonds: np.ndarray
+    btype: np.ndarray
+    type_w: np.ndarray
+    lp_ids: tuple = None
+    ties: dict = field(default_factory=dict)
+
+
+def _attach_loading_points(p, outline, cell, pos, walls, mass, inertia, grading):
+    """Orient the walls (balance_owners) and, for the tension presets, add the two loading
+    points outside the end faces, tied by one beam to every node within a cell of the face."""
+    n_nodes = len(pos)
     preset_lps = PRESETS[p.preset][4]
-    atype = np.ones(n_nodes, np.int64)
+    L, W = outline.L, outline.W
     ends = np.nonzero(pos[:, 0] <= cell)[0], np.nonzero(pos[:, 0] >= L - cell)[0]
+    n_ties = None
     if preset_lps:    # these nodes will also hold a tie beam (below)
         n_ties = np.zeros(n_nodes, np.int64)
         n_ties[np.concatenate(ends)] = 1
-    else:
-        n_ties = None
     walls = balance_owners(walls, n_nodes, n_ties)
-    bonds = walls
-    btype = k + 1
-    type_w = type_w_walls
-    lp_ids = None
-    ties = {}
-    if preset_lps:
-        left, right = ends
-        if len(left) < 2 or len(right) < 2:
-            raise SpecimenError("specimen falls apart: an end face has no lattice left")
-        off = p.lp_offset * W
-        lp_pos = np.array([[-off, 0.5 * W], [L + off, 0.5 * W]])
-        lp_mass = np.array([mass[left].sum(), mass[right].sum()])
-        lp_I = np.array([inertia[left].sum(), inertia[right].sum()])
-        iL, iR = n_nodes, n_nodes + 1
-        # (node, loading point): LAMMPS (newton_bond on) stores a bond with its first
-        # atom, so the nodes hold the ties and max bonds/atom stays at 4
-        tie_b = np.concatenate([np.stack([left, np.full(len(left), iL)], 1),
-                                np.stack([right, np.full(len(right), iR)], 1)])
-        tie_t = np.concatenate([np.full(len(left), n_wall_types + 1), np.full(len(right), n_wall_types + 2)])
-        pos = np.concatenate([pos, lp_pos])
-        mass = np.concatenate([mass, lp_mass])
-        inertia = np.concatenate([inertia, lp_I])
-        atype = np.concatenate([atype, [2, 3]])
-        bonds = np.concatenate([walls, tie_b])
-        btype = np.concatenate([btype, tie_t])
-        w_tie = float(type_w_walls.max())
-        type_w = np.concatenate([type_w_walls, [w_tie, w_tie]])
-        lp_ids = (iL + 1, iR + 1)
-        tl = np.hypot(*(pos[tie_b[:, 0]] - pos[tie_b[:, 1]]).T)
-        ties = dict(left=int(len(left)), right=int(len(right)), thickness_um=w_tie,
-                    length_min_um=float(tl.min()), length_max_um=float(tl.max()),
-                    border_distance_um=cell, lp_offset_um=off)
-    if box is None:
-        m = 2.0 * cell
-        box = ((float(pos[:, 0].min() - m), float(pos[:, 0].max() + m)),
-               (float(pos[:, 1].min() - m), float(pos[:, 1].max() + m)))
+    atoms = _Atoms(pos, np.ones(n_nodes, np.int64), mass, inertia, walls, walls, grading.k + 1, grading.type_w)
+    if not preset_lps:
+        return atoms
+    left, right = ends
+    if len(left) < 2 or len(right) < 2:
+        raise SpecimenError("specimen falls apart: an end face has no lattice left")
+    n_wall_types = len(grading.type_w)
+    off = p.lp_offset * W
+    lp_pos = np.array([[-off, 0.5 * W], [L + off, 0.5 * W]])
+    lp_mass = np.array([mass[left].sum(), mass[right].sum()])
+    lp_I = np.array([inertia[left].sum(), inertia[right].sum()])
+    iL, iR = n_nodes, n_nodes + 1
+    # (node, loading point): LAMMPS (newton_bond on) stores a bond with its first
+    # atom, so the nodes hold the ties and max bonds/atom stays at 4
+    tie_b = np.concatenate([np.stack([left, np.full(len(left), iL)], 1),
+                            np.stack([right, np.full(len(right), iR)], 1)])
+    tie_t = np.concatenate([np.full(len(left), n_wall_types + 1), np.full(len(right), n_wall_types + 2)])
+    atoms.pos = np.concatenate([pos, lp_pos])
+    atoms.mass = np.concatenate([mass, lp_mass])
+    atoms.inertia = np.concatenate([inertia, lp_I])
+    atoms.atype = np.concatenate([atoms.atype, [2, 3]])
+    atoms.bonds = np.concatenate([walls, tie_b])
+    atoms.btype = np.concatenate([atoms.btype, tie_t])
+    w_tie = float(grading.type_w.max())
+    atoms.type_w = np.concatenate([grading.type_w, [w_tie, w_tie]])
+    atoms.lp_ids = (iL + 1, iR + 1)
+    tl = np.hypot(*(atoms.pos[tie_b[:, 0]] - atoms.pos[tie_b[:, 1]]).T)
+    atoms.ties = dict(left=int(len(left)), right=int(len(right)), thickness_um=w_tie,
+                      length_min_um=float(tl.min()), length_max_um=float(tl.max()),
+                      border_distance_um=cell, lp_offset_um=off)
+    return atoms
 
-    spec = Specimen(params=p, lattice=lat, ring=ring, pos=pos, atype=atype, mass=mass,
-                    inertia=inertia, bonds=bonds, btype=btype, n_nodes=n_nodes, n_walls=n_walls,
-                    wall_kind=kind, wall_x=wx, wall_rho=rho, wall_w=w, wall_wq=wq, type_w=type_w,
-                    box=box, periodic=p.periodic, outline=outline, lp_ids=lp_ids)
 
-    # --- summary -------------------------------------------------------------
-    deg = np.bincount(walls.ravel(), minlength=n_nodes)
-    lw = Lw.sum()
-    rho_q = lat.relative_density(wq) * p.rho_c
-    node_mass = mass[:n_nodes].sum()
-    spec.meta = dict(
+def _node_box(pos, cell):
+    """Non-periodic box: the atoms plus a margin of two cells."""
+    m = 2.0 * cell
+    return ((float(pos[:, 0].min() - m), float(pos[:, 0].max() + m)),
+            (float(pos[:, 1].min() - m), float(pos[:, 1].max() + m)))
+
+
+def build(params):
+    """Build the specimen for ``params`` (a :class:`Params`; resolved here)."""
+    p = params.resolved()
+    lat = HexLattice.from_cell_size(p.cell_size_um, p.h_over_l, p.theta_deg)
+    ring = RingFunction(p.rho_min, p.ring_a, p.ring_b, p.ring_c)
+    cell = max(lat.cell_size_t, lat.a1)
+    patch = _periodic_patch(p, lat, cell) if p.periodic else _rotated_patch(p, lat, math.radians(p.beta_deg))
+    pos, walls, kind = _cut(patch)
+    patch.pos = patch.walls = patch.kind = patch.node_ok = patch.wall_ok = None    # free the patch
+    n_nodes, n_walls = len(pos), len(walls)
+    grading = _grade(p, lat, ring, patch, pos, walls)
+    mass, inertia = _lump_masses(p, lat, kind, grading.wq, walls, n_nodes)
+    atoms = _attach_loading_points(p, patch.outline, cell, pos, walls, mass, inertia, grading)
+    box = patch.box if patch.box is not None else _node_box(atoms.pos, cell)
+    spec = Specimen(params=p, lattice=lat, ring=ring, pos=atoms.pos, atype=atoms.atype, mass=atoms.mass,
+                    inertia=atoms.inertia, bonds=atoms.bonds, btype=atoms.btype, n_nodes=n_nodes,
+                    n_walls=n_walls, wall_kind=kind, wall_x=grading.x, wall_rho=grading.rho,
+                    wall_w=grading.w, wall_wq=grading.wq, type_w=atoms.type_w, box=box,
+                    periodic=p.periodic, outline=patch.outline, lp_ids=atoms.lp_ids)
+    spec.meta = _summary(spec, patch, grading, atoms, cell)
+    return spec
+
+
+# ---------------------------------------------------------------------------
+# summary (the JSON sidecar)
+
+def _summary(spec, patch, grading, atoms, cell):
+    """The specimen's metadata, in the order of the JSON sidecar."""
+    p, lat = spec.params, spec.lattice
+    meta = dict(
         tool=f"woodspec {VERSION}",
         units="LAMMPS units micro: um, pg, us, pN; pressure 1 pg/(um us^2) = 1e3 Pa",
         parameters=_params_dict(p),
-        notes=notes,
+        notes=patch.notes,
         lattice=dict(h_um=lat.h, l_um=lat.l, theta_deg=p.theta_deg, h_over_l=p.h_over_l,
                      cell_size_um=lat.cell_size_t, cell_extent_R_um=lat.a1,
                      cell_area_um2=lat.cell_area, period_um=[lat.a1, lat.a2],
-                     overlap_coeff_K=lat.overlap_coeff, periods=list(lattice_periods),
+                     overlap_coeff_K=lat.overlap_coeff, periods=list(patch.periods),
                      beta_deg=p.beta_deg,
                      frame="R = lattice x1 (perpendicular to h walls), T = lattice x2 (along h walls); "
                            "R at angle beta to global x"),
-        counts=dict(atoms=int(len(pos)), nodes=int(n_nodes), loading_points=0 if lp_ids is None else 2,
-                    bonds=int(len(bonds)), walls=int(n_walls), walls_h=int((kind == WALL_H).sum()),
-                    walls_l=int((kind == WALL_L).sum()), tie_beams=int(len(bonds) - n_walls),
-                    nodes_deg3=int((deg == 3).sum()), nodes_deg2=int((deg == 2).sum()),
-                    atom_types=3, bond_types=int(len(type_w))),
-        loading_points=None if lp_ids is None else dict(
-            left_id=lp_ids[0], right_id=lp_ids[1], left_type=2, right_type=3,
-            left_pos_um=pos[n_nodes].tolist(), right_pos_um=pos[n_nodes + 1].tolist(),
-            mass_pg=mass[n_nodes:].tolist(), inertia_pg_um2=inertia[n_nodes:].tolist(),
-            inertia_rule="sum of the rotational inertias of the held nodes",
-            tie_bond_order="i = lattice node, j = loading point", ties=ties),
-        bond_types=dict(walls=[1, n_wall_types],
-                        ties=None if lp_ids is None else [n_wall_types + 1, n_wall_types + 2],
-                        tie_left=None if lp_ids is None else n_wall_types + 1,
-                        tie_right=None if lp_ids is None else n_wall_types + 2,
-                        thickness_um=type_w.tolist(), E=p.Ec, G=p.Gc, depth_um=p.depth_um),
-        thickness=dict(range_um=[w_lo, w_hi], walls_min_um=float(w.min()), walls_max_um=float(w.max()),
+        counts=_counts(spec, atoms.walls),
+        loading_points=_loading_point_summary(spec, atoms.ties),
+        bond_types=_bond_type_summary(spec, len(grading.type_w)),
+        thickness=dict(range_um=list(grading.w_range), walls_min_um=float(grading.w.min()),
+                       walls_max_um=float(grading.w.max()),
                        quantisation="geometric bins over range_um, type value = bin log-centre",
-                       ntypes_walls=n_wall_types, max_rel_error_bound=qbound, max_rel_error=qerr),
-        mean_wall_area=float((wq * p.depth_um).mean()),   # um^2, peeling area
-        density=dict(
-            ring_mean_kgm3=ring.mean(), ring_min_kgm3=rlo, ring_max_kgm3=rhi,
-            walls_mean_kgm3=float((rho * Lw).sum() / lw),
-            walls_quantised_mean_kgm3=float((rho_q * Lw).sum() / lw),
-            lumped_mean_kgm3=float(node_mass / (outline.area * p.depth_um) / KGM3),
-            note="walls_*: wall-length weighted means of eq. 5 (continuous / quantised thickness); "
-                 "lumped: total node mass / (outline area x depth)"),
-        rings=dict(function="rho* = rho_min (1 + 2 a x^b exp(c x))", rho_min_kgm3=p.rho_min,
-                   a=p.ring_a, b=p.ring_b, c=p.ring_c, ring_width_um=ring_w,
-                   ring_width_effective_um=ring_w_eff, tilt_deg=p.ring_tilt_deg, phase_at_origin=p.ring_phase,
-                   growth_direction_deg=math.degrees(ring_normal),
-                   origin_um=ring_origin.tolist(),
-                   origin_is="notch tip" if outline.notch_depth > 0 else "specimen centre"),
+                       ntypes_walls=len(grading.type_w), max_rel_error_bound=grading.qbound,
+                       max_rel_error=grading.qerr),
+        mean_wall_area=float((grading.wq * p.depth_um).mean()),   # um^2, peeling area
+        density=_density_summary(spec),
+        rings=_ring_summary(spec, patch, grading),
         ring_tangent_angle_deg=p.beta_deg + 90.0 + p.ring_tilt_deg,
-        mass=dict(model=p.mass_model, nodes_total_pg=float(node_mass), depth_um=p.depth_um,
-                  rho_c_kgm3=p.rho_c,
+        mass=dict(model=p.mass_model, nodes_total_pg=float(spec.mass[:spec.n_nodes].sum()),
+                  depth_um=p.depth_um, rho_c_kgm3=p.rho_c,
                   radius_rule="r = sqrt(2 I / m), LAMMPS density = m / (4/3 pi r^3)"),
+    )
+    meta.update(_outline_summary(spec, cell))
+    meta.update(wall_length_max_um=max(lat.h, lat.l),
+                bond_length_max_um=max(lat.h, lat.l, atoms.ties.get("length_max_um", 0.0)))
+    return meta
+
+
+def _counts(spec, walls):
+    deg = np.bincount(walls.ravel(), minlength=spec.n_nodes)
+    kind, nb = spec.wall_kind, len(spec.bonds)
+    return dict(atoms=int(spec.n_atoms), nodes=int(spec.n_nodes),
+                loading_points=0 if spec.lp_ids is None else 2,
+                bonds=int(nb), walls=int(spec.n_walls), walls_h=int((kind == WALL_H).sum()),
+                walls_l=int((kind == WALL_L).sum()), tie_beams=int(nb - spec.n_walls),
+                nodes_deg3=int((deg == 3).sum()), nodes_deg2=int((deg == 2).sum()),
+                atom_types=3, bond_types=int(len(spec.type_w)))
+
+
+def _loading_point_summary(spec, ties):
+    if spec.lp_ids is None:
+        return None
+    n = spec.n_nodes
+    return dict(left_id=spec.lp_ids[0], right_id=spec.lp_ids[1], left_type=2, right_type=3,
+                left_pos_um=spec.pos[n].tolist(), right_pos_um=spec.pos[n + 1].tolist(),
+                mass_pg=spec.mass[n:].tolist(), inertia_pg_um2=spec.inertia[n:].tolist(),
+                inertia_rule="sum of the rotational inertias of the held nodes",
+                tie_bond_order="i = lattice node, j = loading point", ties=ties)
+
+
+def _bond_type_summary(spec, n_wall_types):
+    p, lps = spec.params, spec.lp_ids is not None
+    return dict(walls=[1, n_wall_types],
+                ties=[n_wall_types + 1, n_wall_types + 2] if lps else None,
+                tie_left=n_wall_types + 1 if lps else None,
+                tie_right=n_wall_types + 2 if lps else None,
+                thickness_um=spec.type_w.tolist(), E=p.Ec, G=p.Gc, depth_um=p.depth_um)
+
+
+def _density_summary(spec):
+    p, lat, ring = spec.params, spec.lattice, spec.ring
+    Lw = spec.wall_length
+    lw = Lw.sum()
+    rlo, rhi = ring.extremes()
+    rho_q = lat.relative_density(spec.wall_wq) * p.rho_c
+    node_mass = spec.mass[:spec.n_nodes].sum()
+    return dict(
+        ring_mean_kgm3=ring.mean(), ring_min_kgm3=rlo, ring_max_kgm3=rhi,
+        walls_mean_kgm3=float((spec.wall_rho * Lw).sum() / lw),
+        walls_quantised_mean_kgm3=float((rho_q * Lw).sum() / lw),
+        lumped_mean_kgm3=float(node_mass / (spec.outline.area * p.depth_um) / KGM3),
+        note="walls_*: wall-length weighted means of eq. 5 (continuous / quantised thickness); "
+             "lumped: total node mass / (outline area x depth)")
+
+
+def _ring_summary(spec, patch, grading):
+    p, notched = spec.params, spec.outline.notch_depth > 0
+    return dict(function="rho* = rho_min (1 + 2 a x^b exp(c x))", rho_min_kgm3=p.rho_min,
+                a=p.ring_a, b=p.ring_b, c=p.ring_c, ring_width_um=p.ring_width_mm * 1e3,
+                ring_width_effective_um=patch.ring_width, tilt_deg=p.ring_tilt_deg,
+                phase_at_origin=p.ring_phase, growth_direction_deg=math.degrees(grading.normal),
+                origin_um=grading.origin.tolist(), origin_is="notch tip" if notched else "specimen centre")
+
+
+def _outline_summary(spec, cell):
+    p, o, box = spec.params, spec.outline, spec.box
+    return dict(
         box=dict(x=list(box[0]), y=list(box[1]), z=[-0.5, 0.5], periodic=p.periodic,
                  margin_um=None if p.periodic else 2.0 * cell),
-        specimen=dict(length_um=L, width_um=W, area_um2=outline.area, axis="global x",
-                      center_um=outline.center.tolist()),
-        notch=None if outline.notch_depth <= 0 else dict(
-            edge="y = 0", center_x_um=0.5 * L, depth_um=outline.notch_depth,
-            width_um=outline.notch_width, shape=outline.notch_shape),
-        nail=dict(center_um=outline.center.tolist()) if p.preset == "nail" else None,
-        wall_length_max_um=max(lat.h, lat.l),
-        bond_length_max_um=max(lat.h, lat.l, ties.get("length_max_um", 0.0)),
-    )
-    return spec
+        specimen=dict(length_um=o.L, width_um=o.W, area_um2=o.area, axis="global x",
+                      center_um=o.center.tolist()),
+        notch=None if o.notch_depth <= 0 else dict(
+            edge="y = 0", center_x_um=0.5 * o.L, depth_um=o.notch_depth,
+            width_um=o.notch_width, shape=o.notch_shape),
+        nail=dict(center_um=o.center.tolist()) if p.preset == "nail" else None)
 
 
 def _params_dict(p):
