@@ -2,32 +2,35 @@
 """Regenerate doc/validation.md (and doc/validation/*.png) from fresh runs.
 
 usage: examples/validate.py [--seeds 4711 1234 777] [--jobs 2] [--work DIR] [--reuse] [--skip-large]
-                            [--skip-moduli] [--skip-nail]
+                            [--skip-calibration] [--skip-moduli] [--skip-nail] [--out FILE]
 
-Runs, in a scratch copy of examples/ (default build/validation_runs, tools/ linked):
+Runs, in a scratch copy of examples/ (default build/validation_runs, tools/ linked; the
+table of runs: plan_runs):
 * the three notched tension decks (rt, tr, rt45) for every seed (default size), and rt45
   at the paper size (--size large);
 * rt45 with the rings turned (-var rings inward) for every seed, at both sizes; rt45 at two
   more values of p1 for every seed (the checks of its zig-zag);
+* the p1/p2 sweep on RT and TR (the calibration of p1);
 * examples/moduli (periodic blocks, homogenised moduli);
 * examples/nail (growing indenter) for every seed, and once with crush yes.
 Then measures, per run: peak load and nominal peak stress, displacement at the peak,
 ruptures and peels, and the crack metrics of examples/common/crack_metrics.py (main
 crack direction relative to the load and to the rings, tortuosity, peeling share),
-and writes the markdown report with the paper's observations beside the numbers.
+and writes the markdown report with the paper's observations beside the numbers; RULES
+decides which of them are reproduced (and picks p1).
 --reuse skips runs whose outputs are already in the work directory.
-All runs together (calibration sweep over the seeds, nail over the seeds, RT45 at the paper size
-and turned) took about 41 min on 2 cores with four paper-size runs (15 Dec 2026); with the six
-of now (both ring orientations for every seed, 12-17 min each, two at a time) expect well over an
-hour: a run stopped after 57 min had done everything but the calibration sweep and the moduli.
+All runs with three seeds take well over an hour on 2 cores (the six paper-size runs
+12-17 min each, two at a time).
 """
 import argparse
 import json
+import math
 import os
 import shutil
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -57,6 +60,65 @@ CAL_ALL_SEEDS = [(5.0e3, 2.0), (4.5e3, 2.0), (4.0e3, 2.0), (3.5e3, 2.0), (3.0e3,
 DEFAULT_P = (5.0e3, 2.0)    # the decks' defaults (examples/common/tension.lmp)
 # RT45 against p1 (p2 = 2), every seed, default size: where its crack path changes
 RT45_P1 = [3.5e3, 7.0e3]
+
+
+@dataclass(frozen=True)
+class Rule:
+    """One reproduction rule: the observation ``says`` (Wittel et al.) holds for the runs of
+    configuration ``runs`` when lo < value < hi, value = the mean over the seeds of
+    ``measure`` (NaN left out; stat "min": the smallest seed value, a run without the measure
+    counts as ``missing``). hi may name a configuration: its value of the measure is the bound."""
+    name: str
+    runs: str
+    measure: str
+    says: str
+    lo: float = -math.inf
+    hi: object = math.inf
+    stat: str = "mean"
+    missing: float = math.nan
+    yes: str = "yes"
+    no: str = "no"
+
+    def value(self, runs):
+        """The statistic of the measure over a list of seed results."""
+        if self.stat == "min":
+            return min(r.get(self.measure, self.missing) for r in runs)
+        return seed_mean(runs, self.measure)
+
+    def holds(self, by_cfg):
+        """by_cfg[configuration] = [result of each seed]."""
+        hi = self.value(by_cfg[self.hi]) if isinstance(self.hi, str) else self.hi
+        return bool(self.lo < self.value(by_cfg[self.runs]) < hi)
+
+    def verdict(self, by_cfg):
+        return self.yes if self.holds(by_cfg) else self.no
+
+    def bound(self):
+        """The rule's bound as the report states it, e.g. '> 0.5'."""
+        hi = self.hi.upper() if isinstance(self.hi, str) else f"{self.hi:g}"
+        if self.lo > -math.inf and self.hi != math.inf:
+            return f"in ({self.lo:g}, {hi})"
+        return f"> {self.lo:g}" if self.lo > -math.inf else f"< {hi}"
+
+
+# The rules of the summary table and of the p1 calibration (CALIBRATION_RULES).
+RULES = [
+    Rule("rt_along_rings", "rt", "angle_ring_deg", "RT: crack parallel to the rings", hi=15.0),
+    Rule("rt_ruptures", "rt", "peel_share", "RT: wall rupture dominates", hi=0.3),
+    Rule("tr_radial", "tr", "angle_load_deg", "TR: straight radial crack", lo=70.0, yes="direction yes"),
+    Rule("tr_smooth", "tr", "tortuosity", "TR: smooth faces", hi="rt", yes="smoother than RT",
+         no="not smoother than RT by this measure"),
+    Rule("tr_peels", "tr", "peel_share", "TR: fibre debonding (peeling) dominates", lo=0.5,
+         no="no: more peeling than RT, but not dominant"),
+    Rule("rt45_mix", "rt45", "peel_share", "RT45: mix of rupture and peeling", lo=0.1, hi=0.9),
+    Rule("nail_tangential", "nail", "t_share", "nail: cracks mainly tangential", lo=0.6),
+    Rule("nail_leaves_contact", "nail", "n_outside", "nail: the damage leaves the contact zone", lo=20,
+         stat="min", missing=0),
+]
+RULE = {r.name: r for r in RULES}
+# p1 of the decks: the largest p1 at which all of these hold on the seed means
+CALIBRATION_RULES = ("tr_peels", "rt_ruptures", "rt_along_rings")
+
 
 def commit():
     try:
@@ -108,6 +170,22 @@ def tension_job(ex, cfg, seed, reuse, p=None, size="default", rings="outward"):
     return run(d, f"in.{cfg}_tension", args)
 
 
+def other_job(ex, name, reuse):
+    """One run of examples/moduli or examples/nail: nail = first seed, nail_s<seed> the
+    others, nail_crush = bending rupture also in compression."""
+    d = ex / name
+    src, args = (("nail", ["-var", "crush", "yes"]) if name == "nail_crush" else
+                 ("nail", ["-var", "seed", name[6:]]) if name.startswith("nail_s") else (name, []))
+    done = d / "out" / ("moduli.md" if name == "moduli" else "cracks.final.dump")
+    if reuse and done.is_file():
+        return d
+    if d.exists():
+        shutil.rmtree(d)
+    shutil.copytree(EX / src, d, ignore=shutil.ignore_patterns("out", "*.data", "*.json", "*.vars",
+                                                               "run.txt", "log.lammps", "__pycache__"))
+    return run(d, f"in.{src}", args)
+
+
 def seed_mean(rs, k):
     """Mean of measure k over a list of seed results (NaN where missing)."""
     return np.nanmean([r.get(k, np.nan) for r in rs])
@@ -133,10 +211,10 @@ def calibration_table(res):
 
 def calibration_pick(res):
     """The calibration rule on the seed means: the largest p1 (p2 = 2, every seed run) at which
-    TR peels more than it ruptures (peel share > 0.5) while RT stays rupture-dominated (peel
-    share < 0.3) with its crack along the rings (< 15°). None if no p1 qualifies."""
-    ok = [p[0] for p in CAL_ALL_SEEDS if seed_mean(res[("tr", p)], "peel_share") > 0.5
-          and seed_mean(res[("rt", p)], "peel_share") < 0.3 and seed_mean(res[("rt", p)], "angle_ring_deg") < 15.0]
+    all CALIBRATION_RULES hold (TR peels more than it ruptures while RT stays rupture-dominated
+    with its crack along the rings). None if no p1 qualifies."""
+    ok = [p[0] for p in CAL_ALL_SEEDS
+          if all(RULE[n].holds({"rt": res[("rt", p)], "tr": res[("tr", p)]}) for n in CALIBRATION_RULES)]
     return max(ok) if ok else None
 
 
@@ -222,7 +300,8 @@ def fmt(vals, f="{:.3g}"):
     return (f + " ± " + f).format(v.mean(), v.std(ddof=1)) + f" ({len(v)})"
 
 
-def main():
+
+def parse_args(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seeds", type=int, nargs="+", default=[4711, 1234, 777])
     ap.add_argument("--jobs", type=int, default=2)
@@ -234,229 +313,329 @@ def main():
     ap.add_argument("--skip-large", action="store_true",
                     help="leave out RT45 at the paper size (6 x 3 mm, one run per seed, ~12 min each on one core)")
     ap.add_argument("--out", type=Path, default=REPO / "doc" / "validation.md")
-    a = ap.parse_args()
+    return ap.parse_args(argv)
+
+
+# groups of runs (the keys of execute's result)
+GROUPS = ("large", "inward_large", "inward", "rt45_p1", "tension", "other", "sweep")
+
+
+def plan_runs(a, ex):
+    """The table of runs, [(group, key, job, arguments)], in the order they are started:
+    the long paper-size runs first, so that the short ones fill the gaps."""
+    def tension(cfg, seed, p=None, size="default", rings="outward"):
+        return tension_job, (ex, cfg, seed, a.reuse, p, size, rings)
+    plan = []
+    if not a.skip_large:
+        plan += [("large", s, *tension("rt45", s, size="large")) for s in a.seeds]
+        plan += [("inward_large", s, *tension("rt45", s, size="large", rings="inward")) for s in a.seeds]
+    # RT45 with the rings turned (-var rings inward): every seed, both sizes
+    plan += [("inward", s, *tension("rt45", s, rings="inward")) for s in a.seeds]
+    if not a.skip_calibration:
+        plan += [("rt45_p1", (p1, s), *tension("rt45", s, (p1, 2.0))) for p1 in RT45_P1 for s in a.seeds]
+    plan += [("tension", (c, s), *tension(c, s)) for s in a.seeds for c in CFGS]
+    others = [] if a.skip_moduli else ["moduli"]
+    if not a.skip_nail and (EX / "nail" / "in.nail").is_file():
+        others += ["nail", *[f"nail_s{sd}" for sd in a.seeds[1:]], "nail_crush"]
+    plan += [("other", n, other_job, (ex, n, a.reuse)) for n in others]
+    if not a.skip_calibration:
+        plan += [("sweep", (c, p, sd), *tension(c, sd, p)) for p in SWEEP for c in ("rt", "tr")
+                 for sd in (a.seeds if p in CAL_ALL_SEEDS else a.seeds[:1]) if p != DEFAULT_P]
+    return plan
+
+
+def execute(plan, jobs):
+    """Run the plan on ``jobs`` threads: dirs[group][key] = run directory."""
+    dirs = {g: {} for g in GROUPS}
+    with ThreadPoolExecutor(jobs) as pool:
+        futs = [(g, k, pool.submit(job, *args)) for g, k, job, args in plan]
+        for g, k, f in futs:
+            dirs[g][k] = f.result()
+    return dirs
+
+
+@dataclass
+class Measured:
+    """The measures of all runs: seed -> tension_result (results: per configuration)."""
+    seeds: list
+    results: dict              # cfg -> seed -> result, default decks
+    large: dict                # RT45 at the paper size
+    inward: dict               # RT45 with the rings turned
+    inward_large: dict
+    p45: dict                  # p1 -> seed -> RT45 result
+    sweep: dict                # (cfg, p) -> [result of each seed]; None if not run
+    moduli: Path               # run directory of examples/moduli or None
+    nail: dict                 # nail_measures or None
+
+
+def measure(seeds, dirs):
+    results = {c: {s: tension_result(dirs["tension"][(c, s)], c) for s in seeds} for c in CFGS}
+    m = Measured(seeds, results,
+                 large={s: tension_result(d, "rt45", "large") for s, d in dirs["large"].items()},
+                 inward={s: tension_result(d, "rt45", "default", "rt45_inward") for s, d in dirs["inward"].items()},
+                 inward_large={s: tension_result(d, "rt45", "large", "rt45_inward")
+                               for s, d in dirs["inward_large"].items()},
+                 p45={p1: {s: tension_result(dirs["rt45_p1"][(p1, s)], "rt45") for s in seeds} for p1 in RT45_P1}
+                 if dirs["rt45_p1"] else {},
+                 sweep=None, moduli=dirs["other"].get("moduli"), nail=None)
+    if dirs["sweep"]:
+        m.sweep = {}
+        for (c, p, sd), d in sorted(dirs["sweep"].items(), key=lambda kv: seeds.index(kv[0][2])):
+            m.sweep.setdefault((c, p), []).append(tension_result(d, c))
+        for c in ("rt", "tr"):
+            m.sweep[(c, DEFAULT_P)] = list(results[c].values())
+    if "nail" in dirs["other"]:
+        m.nail = nail_measures(seeds, dirs["other"])
+    return m
+
+
+def nail_measures(seeds, odirs):
+    """examples/nail/nail_metrics of the nail runs: the first seed, every seed, crush yes."""
+    sys.path.insert(0, str(EX / "nail"))
+    import nail_metrics
+    first = nail_metrics.metrics(odirs["nail"])
+    crush = nail_metrics.metrics(odirs["nail_crush"])
+    by_seed = {seeds[0]: first, **{sd: nail_metrics.metrics(odirs[f"nail_s{sd}"]) for sd in seeds[1:]}}
+    return dict(first=first, crush=crush, seeds=by_seed, dir=odirs["nail"], text=nail_metrics.describe(first))
+
+
+def figures(m, dirs, figdir):
+    """The report's pictures: copies of the runs' crack pictures and the load-displacement curves."""
+    seeds = m.seeds
+    if dirs["inward_large"]:
+        shutil.copy(dirs["inward_large"][seeds[0]] / "out" / "rt45_inward_large_cracks.png",
+                    figdir / "rt45_inward_large_cracks.png")
+    if m.large:
+        shutil.copy(dirs["large"][seeds[0]] / "out" / "rt45_large_cracks.png", figdir / "rt45_large_cracks.png")
+    plot_curves(m.results, seeds, figdir / "load_displacement.png")
+    for c in CFGS:
+        shutil.copy(dirs["tension"][(c, seeds[0])] / "out" / f"{c}_default_cracks.png", figdir / f"{c}_cracks.png")
+    if m.nail:
+        shutil.copy(m.nail["dir"] / "out" / "nail_cracks.png", figdir / "nail_cracks.png")
+
+
+def main(argv=None):
+    a = parse_args(argv)
     ex = scratch(a.work.resolve())
     figdir = a.out.parent / "validation"
     figdir.mkdir(exist_ok=True)
+    dirs = execute(plan_runs(a, ex), a.jobs)
+    m = measure(a.seeds, dirs)
+    figures(m, dirs, figdir)
+    a.out.write_text("\n".join(report(m)) + "\n")
+    print(f"validate.py: wrote {a.out} and {figdir}/")
 
-    jobs = [(c, s) for s in a.seeds for c in CFGS]
-    extra = []
-    if not a.skip_moduli:
-        extra.append("moduli")
-    if not a.skip_nail and (EX / "nail" / "in.nail").is_file():
-        # nail = first seed; nail_s<seed> the others; nail_crush: bending rupture also in compression
-        extra += ["nail", *[f"nail_s{sd}" for sd in a.seeds[1:]], "nail_crush"]
 
-    def other(name):
-        d = ex / name
-        src, args = (("nail", ["-var", "crush", "yes"]) if name == "nail_crush" else
-                     ("nail", ["-var", "seed", name[6:]]) if name.startswith("nail_s") else (name, []))
-        done = d / "out" / ("moduli.md" if name == "moduli" else "cracks.final.dump")
-        if a.reuse and done.is_file():
-            return d
-        if d.exists():
-            shutil.rmtree(d)
-        shutil.copytree(EX / src, d, ignore=shutil.ignore_patterns("out", "*.data", "*.json", "*.vars",
-                                                                   "run.txt", "log.lammps", "__pycache__"))
-        return run(d, f"in.{src}", args)
+# ---------------------------------------------------------------------------
+# the report, one function per section
 
-    sweep = [] if a.skip_calibration else [(c, p, sd) for p in SWEEP for c in ("rt", "tr")
-                                           for sd in (a.seeds if p in CAL_ALL_SEEDS else a.seeds[:1])
-                                           if p != DEFAULT_P]
-    with ThreadPoolExecutor(a.jobs) as pool:
-        # the long paper-size runs first, so that the short ones fill the gaps
-        lfuts = {} if a.skip_large else {s: pool.submit(tension_job, ex, "rt45", s, a.reuse, None, "large")
-                                          for s in a.seeds}
-        # RT45 with the rings turned (-var rings inward): every seed, both sizes
-        ilfuts = {} if a.skip_large else {s: pool.submit(tension_job, ex, "rt45", s, a.reuse, None, "large", "inward")
-                                           for s in a.seeds}
-        ifuts = {s: pool.submit(tension_job, ex, "rt45", s, a.reuse, None, "default", "inward") for s in a.seeds}
-        pfuts = {} if a.skip_calibration else {(p1, s): pool.submit(tension_job, ex, "rt45", s, a.reuse, (p1, 2.0))
-                                               for p1 in RT45_P1 for s in a.seeds}
-        futs = {(c, s): pool.submit(tension_job, ex, c, s, a.reuse) for c, s in jobs}
-        ofuts = {n: pool.submit(other, n) for n in extra}
-        cfuts = {k: pool.submit(tension_job, ex, k[0], k[2], a.reuse, k[1]) for k in sweep}
-        dirs = {k: f.result() for k, f in futs.items()}
-        odirs = {k: f.result() for k, f in ofuts.items()}
-        cdirs = {k: f.result() for k, f in cfuts.items()}
-        ldirs = {k: f.result() for k, f in lfuts.items()}
-        idirs = {k: f.result() for k, f in ifuts.items()}
-        pdirs = {k: f.result() for k, f in pfuts.items()}
-        ildirs = {k: f.result() for k, f in ilfuts.items()}
+def report(m):
+    """The markdown lines of doc/validation.md."""
+    means = seed_means(m.results)
+    return [*intro_section(m.seeds), *moduli_section(m.moduli), *calibration_section(m.sweep, len(m.seeds)),
+            *tension_section(m.results, means), *wall_family_section(m.results), *latewood_text(latewood_groups(m)),
+            *config_sections(m), *nail_section(m.nail, m.seeds), *summary_section(m, means), *peak_section(means)]
 
-    results = {c: {s: tension_result(dirs[(c, s)], c) for s in a.seeds} for c in CFGS}
-    large = {s: tension_result(d, "rt45", "large") for s, d in ldirs.items()}
-    inward = {s: tension_result(d, "rt45", "default", "rt45_inward") for s, d in idirs.items()}
-    inward_large = {s: tension_result(d, "rt45", "large", "rt45_inward") for s, d in ildirs.items()}
-    if ildirs:
-        shutil.copy(ildirs[a.seeds[0]] / "out" / "rt45_inward_large_cracks.png", figdir / "rt45_inward_large_cracks.png")
-    p45 = {p1: {s: tension_result(pdirs[(p1, s)], "rt45") for s in a.seeds} for p1 in RT45_P1} if pdirs else {}
-    if large:
-        shutil.copy(ldirs[a.seeds[0]] / "out" / "rt45_large_cracks.png", figdir / "rt45_large_cracks.png")
-    plot_curves(results, a.seeds, figdir / "load_displacement.png")
-    for c in CFGS:
-        shutil.copy(dirs[(c, a.seeds[0])] / "out" / f"{c}_default_cracks.png", figdir / f"{c}_cracks.png")
 
-    L = ["# Validation against Wittel et al.", "",
-         f"Generated by `examples/validate.py` (seeds {', '.join(map(str, a.seeds))}) at commit {commit()}; "
-         "do not edit by hand.",
-         "The tension runs are damped and quasi-static: between builds whose forces differ by",
-         "round-off (before and after the SIMD bond loop, fix gear's damp keyword and the reordered",
-         "bonds of the specimen tool, 14 Dec 2026)",
-         "none of their numbers below changed; the relaxed moduli moved in the fourth or fifth digit.",
-         "Since 15 Dec 2026 walls under axial compression do not rupture by bending (fix beam/break",
-         "`crush no`, the default; doc/paper_deviations.md): against the former criterion the",
-         "RT and TR peaks did not change (RT45: 0.189 -> 0.193 MPa), the crack counts and angles moved within the seed spread,",
-         "and the nail permeation grows its damage along T instead of crushing the contact zone.",
-         "Since then the peel load is the wall's axial pull along T (shear left out) and p1 = 4 MPa",
-         "(was 5 MPa with the full force): TR peeling now dominates, TR peaks fell (below).",
-         "Later on 15 Dec 2026 the loading became quasi-static as measured below: drag 10 instead of",
-         "50 pg/µs, pull 0.1 instead of 0.2 µm/µs (0.04 at the paper size), a smooth 30 µs velocity ramp",
-         "(doc/paper_deviations.md). p1 = 5 MPa since then: the calibration rule on the means of the",
-         "three seeds (below); the decks had 3.5 MPa, chosen on the first seed alone, for some hours. Column",
-         "'held/pulled': the ratio of the two loading points' loads on the rise to the peak. Under the",
-         "former protocol the pulled end carried about 15 % more than the held one in TR and RT45",
-         "(0.85 on the default RT45 specimen): the drag of the moving nodes, which raised their peaks.",
-         "Every number below comes from the runs of this script; the default decks and parameters",
-         "are those of `examples/common/tension.lmp` (Weibull m = 6, eps0 = 0.0055, p2 = 2,",
-         "p1 = see the deck, peel area = mean wall cross-section, default 2.4 x 1.2 mm specimens).", ""]
-    if "moduli" in odirs:
-        L += ["## Homogenised moduli (examples/moduli)", "",
-              "Periodic 1 x 1 mm blocks (one annual ring for the graded block; the regular lattice has the",
-              "uniform wall thickness of 500 kg/m³), strains 1e-4, relaxed with damped dynamics. The energy",
-              "and the stress route are independent measurements of the same stiffness; the reference for",
-              "the regular lattice is the exact periodic frame solution of `tools/beamref`, for the graded",
-              "block a laminate estimate (see `examples/moduli/moduli.py`). Eq. 7 is bending-only",
-              "Gibson–Ashby, which overestimates the lattice's E_R because the nearly radial l walls",
-              "mostly stretch.", ""]
-        L += (odirs["moduli"] / "out" / "moduli.md").read_text().splitlines() + [""]
-    L += ["## Calibration of the debonding stress p1", "",
-          "All ruptures in all three configurations are bending failures (at failure the tension",
-          "term (eps/eps_d)^2 is ~1e-3 of the criterion, phi/eps_d = p2), so p2 shifts rupture against",
-          "peeling in every configuration alike; p1 is the lever. Lowering p1 raises peeling in TR",
-          "(the h walls along T are pulled along the ring tangent) and in RT, whose crack then leaves",
-          "the ring direction (table). The rule: the largest p1 of the sweep at which TR peels more",
-          "than it ruptures (peel share > 0.5) while RT stays rupture-dominated (< 0.3) with its crack",
-          "along the rings (< 15°), on the means over the seeds. The peel load is the wall's axial pull",
-          "along T (N |e.t|): with the wall's full force (shear included; until 15 Dec 2026) the bent",
-          "radial walls near an RT crack tip peeled as well, and no p1 gave a TR peel share above",
-          "0.41 with the RT crack along the rings (then p1 = 5 MPa; doc/paper_deviations.md).",
-          "Raising p2 (bending strength) moves RT towards peeling too.", ""]
-    if sweep:
-        cres = {}
-        for (c, p, sd), d in sorted(cdirs.items(), key=lambda kv: a.seeds.index(kv[0][2])):
-            cres.setdefault((c, p), []).append(tension_result(d, c))
-        for c in ("rt", "tr"):
-            cres[(c, DEFAULT_P)] = list(results[c].values())
-        L += ["Sweep on RT and TR (runs of this script; mean ± standard deviation over the seeds run;",
-              "bold: the decks' defaults):", "", *calibration_table(cres), ""]
-        L += calibration_text(cres, calibration_pick(cres), len(a.seeds))
-    else:
-        L += ["(Sweep left out: --skip-calibration.)", ""]
-    L += ["## Notched tension: RT, TR, RT45", "",
-          "![load-displacement](validation/load_displacement.png)", "",
-          "Mean ± sample standard deviation over the seeds (number of runs in brackets).",
-          "Main crack = largest cluster of broken-beam midpoints (links < 45 µm); angles of its",
-          "principal axis, folded to [0°, 90°]; tortuosity = length of the binned crack path / its",
-          "end-to-end length (1 = straight); peel share = peels / all broken beams. Growth phases:",
-          "the main crack's walls in breaking order, split in thirds (early, middle, late); each wall",
-          "is radial or along the rings when the crack around it (75 µm) lies within 30° of R or T",
-          "(`crack_metrics.growth_phases`). The crack from the notch is the cluster of the broken wall",
-          "nearest the notch tip (the paper describes that crack; the main crack can be another one);",
-          "its phases are measured the same way. Held/pulled end load: the ratio of the loads of the two",
-          "loading points, mean over the samples at 30-90 % of the peak load before the peak",
-          "(1 = quasi-static; the difference is the drag and inertia of the moving nodes).", "",
-          "| config | peak stress (MPa) | held/pulled end load, rise to the peak | disp. at peak (µm) | ruptures | peels | "
-          "peel share | crack angle to load (°) | crack angle to rings (°) | tortuosity |",
-          "|---|---|---|---|---|---|---|---|---|---|"]
-    F = dict(peak_MPa="{:.3f}", balance="{:.3f}", disp_peak_um="{:.2f}", n_rupture="{:.0f}", n_peel="{:.0f}",
-             peel_share="{:.2f}", angle_load_deg="{:.0f}", angle_ring_deg="{:.0f}", tortuosity="{:.2f}")
-    agg = {}
+def intro_section(seeds):
+    return ["# Validation against Wittel et al.", "",
+            f"Generated by `examples/validate.py` (seeds {', '.join(map(str, seeds))}) at commit {commit()}; "
+            "do not edit by hand.",
+            "The tension runs are damped and quasi-static: between builds whose forces differ by",
+            "round-off (before and after the SIMD bond loop, fix gear's damp keyword and the reordered",
+            "bonds of the specimen tool, 14 Dec 2026)",
+            "none of their numbers below changed; the relaxed moduli moved in the fourth or fifth digit.",
+            "Since 15 Dec 2026 walls under axial compression do not rupture by bending (fix beam/break",
+            "`crush no`, the default; doc/paper_deviations.md): against the former criterion the",
+            "RT and TR peaks did not change (RT45: 0.189 -> 0.193 MPa), the crack counts and angles moved within the seed spread,",
+            "and the nail permeation grows its damage along T instead of crushing the contact zone.",
+            "Since then the peel load is the wall's axial pull along T (shear left out) and p1 = 4 MPa",
+            "(was 5 MPa with the full force): TR peeling now dominates, TR peaks fell (below).",
+            "Later on 15 Dec 2026 the loading became quasi-static as measured below: drag 10 instead of",
+            "50 pg/µs, pull 0.1 instead of 0.2 µm/µs (0.04 at the paper size), a smooth 30 µs velocity ramp",
+            "(doc/paper_deviations.md). p1 = 5 MPa since then: the calibration rule on the means of the",
+            "three seeds (below); the decks had 3.5 MPa, chosen on the first seed alone, for some hours. Column",
+            "'held/pulled': the ratio of the two loading points' loads on the rise to the peak. Under the",
+            "former protocol the pulled end carried about 15 % more than the held one in TR and RT45",
+            "(0.85 on the default RT45 specimen): the drag of the moving nodes, which raised their peaks.",
+            "Every number below comes from the runs of this script; the default decks and parameters",
+            "are those of `examples/common/tension.lmp` (Weibull m = 6, eps0 = 0.0055, p2 = 2,",
+            "p1 = see the deck, peel area = mean wall cross-section, default 2.4 x 1.2 mm specimens).", ""]
+
+
+def moduli_section(moduli_dir):
+    if moduli_dir is None:
+        return []
+    return ["## Homogenised moduli (examples/moduli)", "",
+            "Periodic 1 x 1 mm blocks (one annual ring for the graded block; the regular lattice has the",
+            "uniform wall thickness of 500 kg/m³), strains 1e-4, relaxed with damped dynamics. The energy",
+            "and the stress route are independent measurements of the same stiffness; the reference for",
+            "the regular lattice is the exact periodic frame solution of `tools/beamref`, for the graded",
+            "block a laminate estimate (see `examples/moduli/moduli.py`). Eq. 7 is bending-only",
+            "Gibson–Ashby, which overestimates the lattice's E_R because the nearly radial l walls",
+            "mostly stretch.", "",
+            *(moduli_dir / "out" / "moduli.md").read_text().splitlines(), ""]
+
+
+def calibration_section(sweep, nseeds):
+    """The p1 calibration: the rule, the sweep table and what it says; sweep = Measured.sweep."""
+    tr_peels, rt_ruptures, rt_rings = (RULE[n] for n in CALIBRATION_RULES)
+    L = ["## Calibration of the debonding stress p1", "",
+         "All ruptures in all three configurations are bending failures (at failure the tension",
+         "term (eps/eps_d)^2 is ~1e-3 of the criterion, phi/eps_d = p2), so p2 shifts rupture against",
+         "peeling in every configuration alike; p1 is the lever. Lowering p1 raises peeling in TR",
+         "(the h walls along T are pulled along the ring tangent) and in RT, whose crack then leaves",
+         "the ring direction (table). The rule: the largest p1 of the sweep at which TR peels more",
+         f"than it ruptures (peel share {tr_peels.bound()}) while RT stays rupture-dominated ({rt_ruptures.bound()}) "
+         "with its crack",
+         f"along the rings ({rt_rings.bound()}°), on the means over the seeds. The peel load is the wall's axial pull",
+         "along T (N |e.t|): with the wall's full force (shear included; until 15 Dec 2026) the bent",
+         "radial walls near an RT crack tip peeled as well, and no p1 gave a TR peel share above",
+         "0.41 with the RT crack along the rings (then p1 = 5 MPa; doc/paper_deviations.md).",
+         "Raising p2 (bending strength) moves RT towards peeling too.", ""]
+    if sweep is None:
+        return L + ["(Sweep left out: --skip-calibration.)", ""]
+    return L + ["Sweep on RT and TR (runs of this script; mean ± standard deviation over the seeds run;",
+                "bold: the decks' defaults):", "", *calibration_table(sweep), "",
+                *calibration_text(sweep, calibration_pick(sweep), nseeds)]
+
+
+# columns of the notched tension table: measure -> format
+TENSION_COLUMNS = dict(peak_MPa="{:.3f}", balance="{:.3f}", disp_peak_um="{:.2f}", n_rupture="{:.0f}",
+                       n_peel="{:.0f}", peel_share="{:.2f}", angle_load_deg="{:.0f}", angle_ring_deg="{:.0f}",
+                       tortuosity="{:.2f}")
+
+
+def seed_means(results):
+    """means[cfg][measure]: seed means of the TENSION_COLUMNS measures."""
+    return {c: {k: seed_mean(list(results[c].values()), k) for k in TENSION_COLUMNS} for c in CFGS}
+
+
+def tension_section(results, means):
+    L = ["## Notched tension: RT, TR, RT45", "",
+         "![load-displacement](validation/load_displacement.png)", "",
+         "Mean ± sample standard deviation over the seeds (number of runs in brackets).",
+         "Main crack = largest cluster of broken-beam midpoints (links < 45 µm); angles of its",
+         "principal axis, folded to [0°, 90°]; tortuosity = length of the binned crack path / its",
+         "end-to-end length (1 = straight); peel share = peels / all broken beams. Growth phases:",
+         "the main crack's walls in breaking order, split in thirds (early, middle, late); each wall",
+         "is radial or along the rings when the crack around it (75 µm) lies within 30° of R or T",
+         "(`crack_metrics.growth_phases`). The crack from the notch is the cluster of the broken wall",
+         "nearest the notch tip (the paper describes that crack; the main crack can be another one);",
+         "its phases are measured the same way. Held/pulled end load: the ratio of the loads of the two",
+         "loading points, mean over the samples at 30-90 % of the peak load before the peak",
+         "(1 = quasi-static; the difference is the drag and inertia of the moving nodes).", "",
+         "| config | peak stress (MPa) | held/pulled end load, rise to the peak | disp. at peak (µm) | ruptures | peels | "
+         "peel share | crack angle to load (°) | crack angle to rings (°) | tortuosity |",
+         "|---|---|---|---|---|---|---|---|---|---|"]
     for c in CFGS:
         rs = list(results[c].values())
-        agg[c] = {k: np.nanmean([r.get(k, np.nan) for r in rs]) for k in F}
-        L.append(f"| {c.upper()} | " + " | ".join(fmt([r.get(k, np.nan) for r in rs], f) for k, f in F.items()) + " |")
-    L += ["", "Broken walls by wall family and mechanism, summed over the seeds (t walls: the h walls",
-          "along the ring tangent T; r walls: the l walls, 12° from R). Peeling is the mechanism",
-          "the paper finds for tension along T; it acts mostly on t walls pulled along their axis.", "",
-          "| config | t walls: ruptures | t walls: peels | r walls: ruptures | r walls: peels |",
-          "|---|---|---|---|---|"]
+        L.append(f"| {c.upper()} | " + " | ".join(fmt([r.get(k, np.nan) for r in rs], f)
+                                                  for k, f in TENSION_COLUMNS.items()) + " |")
+    return L
+
+
+def wall_family_section(results):
+    L = ["", "Broken walls by wall family and mechanism, summed over the seeds (t walls: the h walls",
+         "along the ring tangent T; r walls: the l walls, 12° from R). Peeling is the mechanism",
+         "the paper finds for tension along T; it acts mostly on t walls pulled along their axis.", "",
+         "| config | t walls: ruptures | t walls: peels | r walls: ruptures | r walls: peels |",
+         "|---|---|---|---|---|"]
     for c in CFGS:
         rs = list(results[c].values())
         L.append(f"| {c.upper()} | " + " | ".join(
             str(sum(r.get(k, 0) for r in rs)) for k in ("t_rupture", "t_peel", "r_rupture", "r_peel")) + " |")
-    L += [""]
-    L += latewood_text([(c.upper(), list(results[c].values())) for c in CFGS]
-                       + [("RT45, rings turned", list(inward.values()))]
-                       + ([("RT45, paper size", list(large.values()))] if large else [])
-                       + ([("RT45, paper size, rings turned", list(inward_large.values()))] if inward_large else []))
+    return L + [""]
+
+
+def latewood_groups(m):
+    """The groups of runs of latewood_text."""
+    return ([(c.upper(), list(m.results[c].values())) for c in CFGS]
+            + [("RT45, rings turned", list(m.inward.values()))]
+            + ([("RT45, paper size", list(m.large.values()))] if m.large else [])
+            + ([("RT45, paper size, rings turned", list(m.inward_large.values()))] if m.inward_large else []))
+
+
+def config_sections(m):
+    """One section per configuration; RT45 with its paper-size runs and its two checks."""
+    L = []
     for c in CFGS:
-        rs = list(results[c].values())
+        rs = list(m.results[c].values())
         L += [f"### {c.upper()}", "", f"Paper: {PAPER[c]}.", "",
               f"![{c} cracks](validation/{c}_cracks.png)", "",
-              "Per seed: " + "; ".join(seed_line(s, r) for s, r in zip(a.seeds, rs)) + ".", ""]
-        if c == "rt45" and large:
+              "Per seed: " + "; ".join(seed_line(s, r) for s, r in zip(m.seeds, rs)) + ".", ""]
+        if c == "rt45" and m.large:
             L += ["#### RT45 at the paper size (`-var size large`, 6 x 3 mm, 0.75 mm notch)", "",
                   "The paper's specimen: 2.5 times the default in every length, so the crack from the notch",
                   "crosses about two rings before it reaches the far edge (one at the default size).", "",
                   "![rt45 large cracks](validation/rt45_large_cracks.png)", "",
-                  "Per seed: " + "; ".join(seed_line(s, large[s]) for s in a.seeds) + ".", ""]
+                  "Per seed: " + "; ".join(seed_line(s, m.large[s]) for s in m.seeds) + ".", ""]
         if c == "rt45":
-            L += rt45_study(inward, inward_large, {DEFAULT_P[0]: results["rt45"], **p45})
-    nm = {}
-    if "nail" in odirs:
-        sys.path.insert(0, str(EX / "nail"))
-        import nail_metrics
-        nm = nail_metrics.metrics(odirs["nail"])
-        nm_crush = nail_metrics.metrics(odirs["nail_crush"])
-        nseeds = {a.seeds[0]: nm, **{sd: nail_metrics.metrics(odirs[f"nail_s{sd}"]) for sd in a.seeds[1:]}}
-        nm_t = [m.get("t_share", np.nan) for m in nseeds.values()]
-        nm_out = [m.get("n_outside", 0) for m in nseeds.values()]
-        shutil.copy(odirs["nail"] / "out" / "nail_cracks.png", figdir / "nail_cracks.png")
-        L += ["## Nail permeation (examples/nail)", "",
-              "Paper: a growing circular object in the centre; crack growth mainly in the tangential direction.", "",
-              "![nail](validation/nail_cracks.png)", "", f"Seed {a.seeds[0]} (picture): " + nail_metrics.describe(nm), "",
-              "All seeds, share of the broken walls outside the contact zone within 45° of T: " + ", ".join(
-                  f"seed {sd} {100 * m.get('t_share', np.nan):.0f} % of {m.get('n_outside', 0)}" for sd, m in nseeds.items())
-              + f"; mean {100 * np.nanmean(nm_t):.0f} ± {100 * np.nanstd(nm_t, ddof=1):.0f} %.", "",
-              *nail_discussion(nm, nm_crush, np.nanmean(nm_t), nm_out), ""]
-    A = agg
-    L += ["## Summary: the paper's observations and the measured numbers", "",
-          "| observation (Wittel et al.) | measured (mean over the seeds) | reproduced? |", "|---|---|---|",
-          f"| RT: crack parallel to the rings | main crack {A['rt']['angle_ring_deg']:.0f}° from the ring tangent | "
-          f"{'yes' if A['rt']['angle_ring_deg'] < 15 else 'no'} |",
-          f"| RT: wall rupture dominates | peel share {A['rt']['peel_share']:.2f} | "
-          f"{'yes' if A['rt']['peel_share'] < 0.3 else 'no'} |",
-          f"| TR: straight radial crack | {A['tr']['angle_load_deg']:.0f}° to the load (90° = radial), tortuosity "
-          f"{A['tr']['tortuosity']:.2f} (RT {A['rt']['tortuosity']:.2f}) | "
-          f"{'direction yes' if A['tr']['angle_load_deg'] > 70 else 'no'}; "
-          f"{'smoother than RT' if A['tr']['tortuosity'] < A['rt']['tortuosity'] else 'not smoother than RT by this measure'} |",
-          f"| TR: fibre debonding (peeling) dominates | peel share {A['tr']['peel_share']:.2f} "
-          f"({A['tr']['peel_share'] / max(A['rt']['peel_share'], 1e-9):.1f}x RT) | "
-          f"{'yes' if A['tr']['peel_share'] > 0.5 else 'no: more peeling than RT, but not dominant'} |",
-          f"| RT45: mix of rupture and peeling | peel share {A['rt45']['peel_share']:.2f} | "
-          f"{'yes' if 0.1 < A['rt45']['peel_share'] < 0.9 else 'no'} |",
-          f"| RT45: radial start, deflection along the rings, sudden radial failure (zig-zag) | "
-          f"crack from the notch in breaking order, share radial / along the rings, default size: "
-          f"{zigzag_cells(results['rt45'])}" + (f"; paper size: {zigzag_cells(large)}" if large else "") + " | "
-          + (f"paper size: {zigzag_verdict(large)} ({zigzag_count(large)}); default size: " if large else "")
-          + f"{zigzag_verdict(results['rt45'])} ({zigzag_count(results['rt45'])}) |",
-          "| RT45 zig-zag, rings turned (`-var rings inward`) | default size: " + zigzag_cells(inward)
-          + (f"; paper size: {zigzag_cells(inward_large)}" if inward_large else "") + " | "
-          + (f"paper size: {zigzag_verdict(inward_large)} ({zigzag_count(inward_large)}); default size: "
-             if inward_large else "")
-          + f"{zigzag_verdict(inward)} ({zigzag_count(inward)}) |"]
-    if "nail" in odirs:
-        L.append(f"| nail: cracks mainly tangential | {100 * np.nanmean(nm_t):.0f} ± {100 * np.nanstd(nm_t, ddof=1):.0f} % of the "
-                 f"broken walls outside the contact zone ({', '.join(map(str, nm_out))}) within 45° of T, "
-                 f"{len(nm_t)} seeds (50 % = isotropic) | "
-                 f"{'yes' if np.nanmean(nm_t) > 0.6 and min(nm_out) > 20 else 'no'} |")
-    order = sorted(CFGS, key=lambda c: -A[c]["peak_MPa"])
-    L += ["", "Peak loads (mean nominal stress): " + " > ".join(f"{c.upper()} {A[c]['peak_MPa']:.3f}" for c in order)
-          + " MPa (differences smaller than the seed spread above are not significant). "
-          "The paper's load-displacement figure is not in the source, so there is no number to compare with.", ""]
-    a.out.write_text("\n".join(L) + "\n")
-    print(f"validate.py: wrote {a.out} and {figdir}/")
+            L += rt45_study(m.inward, m.inward_large, {DEFAULT_P[0]: m.results["rt45"], **m.p45})
+    return L
+
+
+def nail_section(nail, seeds):
+    if nail is None:
+        return []
+    by_seed = nail["seeds"]
+    nm_t = [r.get("t_share", np.nan) for r in by_seed.values()]
+    return ["## Nail permeation (examples/nail)", "",
+            "Paper: a growing circular object in the centre; crack growth mainly in the tangential direction.", "",
+            "![nail](validation/nail_cracks.png)", "", f"Seed {seeds[0]} (picture): " + nail["text"], "",
+            "All seeds, share of the broken walls outside the contact zone within 45° of T: " + ", ".join(
+                f"seed {sd} {100 * r.get('t_share', np.nan):.0f} % of {r.get('n_outside', 0)}" for sd, r in by_seed.items())
+            + f"; mean {100 * np.nanmean(nm_t):.0f} ± {100 * np.nanstd(nm_t, ddof=1):.0f} %.", "",
+            *nail_discussion(nail["first"], nail["crush"], list(by_seed.values())), ""]
+
+
+def summary_section(m, A):
+    """The paper's observations, the measured numbers (A = seed_means) and RULES' verdicts."""
+    by_cfg = {c: list(m.results[c].values()) for c in CFGS}
+    R = RULE
+    L = ["## Summary: the paper's observations and the measured numbers", "",
+         "| observation (Wittel et al.) | measured (mean over the seeds) | reproduced? |", "|---|---|---|",
+         f"| {R['rt_along_rings'].says} | main crack {A['rt']['angle_ring_deg']:.0f}° from the ring tangent | "
+         f"{R['rt_along_rings'].verdict(by_cfg)} |",
+         f"| {R['rt_ruptures'].says} | peel share {A['rt']['peel_share']:.2f} | {R['rt_ruptures'].verdict(by_cfg)} |",
+         f"| {R['tr_radial'].says} | {A['tr']['angle_load_deg']:.0f}° to the load (90° = radial), tortuosity "
+         f"{A['tr']['tortuosity']:.2f} (RT {A['rt']['tortuosity']:.2f}) | "
+         f"{R['tr_radial'].verdict(by_cfg)}; {R['tr_smooth'].verdict(by_cfg)} |",
+         f"| {R['tr_peels'].says} | peel share {A['tr']['peel_share']:.2f} "
+         f"({A['tr']['peel_share'] / max(A['rt']['peel_share'], 1e-9):.1f}x RT) | {R['tr_peels'].verdict(by_cfg)} |",
+         f"| {R['rt45_mix'].says} | peel share {A['rt45']['peel_share']:.2f} | {R['rt45_mix'].verdict(by_cfg)} |",
+         zigzag_row("RT45: radial start, deflection along the rings, sudden radial failure (zig-zag)",
+                    "crack from the notch in breaking order, share radial / along the rings, default size: ",
+                    m.results["rt45"], m.large),
+         zigzag_row("RT45 zig-zag, rings turned (`-var rings inward`)", "default size: ", m.inward, m.inward_large)]
+    if m.nail:
+        L.append(nail_row(list(m.nail["seeds"].values())))
+    return L
+
+
+def zigzag_row(observation, measured, default, large):
+    """Summary row of the RT45 zig-zag at the default size and (if run) the paper size."""
+    return (f"| {observation} | {measured}{zigzag_cells(default)}"
+            + (f"; paper size: {zigzag_cells(large)}" if large else "") + " | "
+            + (f"paper size: {zigzag_verdict(large)} ({zigzag_count(large)}); default size: " if large else "")
+            + f"{zigzag_verdict(default)} ({zigzag_count(default)}) |")
+
+
+def nail_row(seeds):
+    """Summary row of the nail runs (nail_metrics of every seed)."""
+    nm_t = [r.get("t_share", np.nan) for r in seeds]
+    nm_out = [r.get("n_outside", 0) for r in seeds]
+    ok = all(RULE[n].holds({"nail": seeds}) for n in ("nail_tangential", "nail_leaves_contact"))
+    return (f"| {RULE['nail_tangential'].says} | {100 * np.nanmean(nm_t):.0f} ± {100 * np.nanstd(nm_t, ddof=1):.0f} % of the "
+            f"broken walls outside the contact zone ({', '.join(map(str, nm_out))}) within 45° of T, "
+            f"{len(nm_t)} seeds (50 % = isotropic) | {'yes' if ok else 'no'} |")
+
+
+def peak_section(means):
+    order = sorted(CFGS, key=lambda c: -means[c]["peak_MPa"])
+    return ["", "Peak loads (mean nominal stress): " + " > ".join(f"{c.upper()} {means[c]['peak_MPa']:.3f}" for c in order)
+            + " MPa (differences smaller than the seed spread above are not significant). "
+            "The paper's load-displacement figure is not in the source, so there is no number to compare with.", ""]
 
 
 def phases_text(ph):
@@ -573,18 +752,20 @@ def rt45_study(inward, inward_large, by_p1):
     return L + [""]
 
 
-def nail_discussion(nm, nc, t_mean, n_out):
-    """What the nail numbers say (the text follows the measured numbers): nm, the first seed;
-    t_mean, n_out: mean T share and walls outside the contact zone of all seeds; nc: the same
-    deck with `-var crush yes` (bending rupture also under axial compression)."""
+def nail_discussion(nm, nc, seeds):
+    """What the nail numbers say (the text follows the measured numbers and the nail RULES):
+    nm, the first seed; seeds, the nail_metrics of every seed; nc: the same deck with
+    `-var crush yes` (bending rupture also under axial compression)."""
+    by_cfg = {"nail": seeds}
+    t_mean = RULE["nail_tangential"].value(seeds)
     crush = ("The same deck with `-var crush yes` (bending also ruptures walls under axial compression,",
              f"the criterion before 15 Dec 2026): {nc['n_broken']} broken walls, {nc['n_outside']} outside the",
              f"contact zone ({100 * nc['t_share']:.0f} % of those within 45° of T, RMS extent T/R = "
              f"{nc['anisotropy']:.2f}).")
-    if min(n_out) <= 20:
+    if not RULE["nail_leaves_contact"].holds(by_cfg):
         return ["The walls fail where the disc sweeps over them (crushing); hardly any crack leaves the",
                 "contact zone, so the tangential crack growth of the paper is not reproduced.", *crush]
-    if t_mean > 0.6:
+    if RULE["nail_tangential"].holds(by_cfg):
         return [f"The damage leaves the contact zone and grows mainly along T ({100 * t_mean:.0f} % of the walls",
                 f"outside it within 45° of T, mean of the seeds; seed shown: RMS extent T/R = {nm['anisotropy']:.2f}).",
                 "It is a band of broken walls rather than a few sharp cracks (picture).", *crush]
@@ -592,5 +773,6 @@ def nail_discussion(nm, nc, t_mean, n_out):
             "of the walls outside it within 45° of T, mean of the seeds), so the tangential crack",
             "growth of the paper is not reproduced.", *crush]
 
+
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

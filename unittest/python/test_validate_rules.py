@@ -1,5 +1,6 @@
 """The decision rules of examples/validate.py on synthetic run results with known answers:
-the p1 calibration rule (on the seed means) and the RT45 zig-zag verdict."""
+the p1 calibration rule (on the seed means), the RT45 zig-zag verdict, the table of
+reproduction rules (RULES) and the report rows and texts that use it, and the table of runs."""
 import sys
 
 import pytest
@@ -94,3 +95,136 @@ def test_latewood_text_pools_by_event_counts_and_reads_the_numbers():
     groups.append(("C", [_lw(0.2, float("nan"), 0.0, 0, 10)]))
     assert "holds 56 % of the peeled" in "\n".join(validate.latewood_text(groups))
     assert "| C | 1 | 0.20 | nan | 0.00 |" in "\n".join(validate.latewood_text(groups))
+
+
+# --------------------------------------------------------------------------- the rules table
+
+NAN = float("nan")
+
+
+@pytest.mark.parametrize("name, holds, fails", [
+    # the paper's observations with the thresholds restated here (doc/validation.md's summary)
+    ("rt_along_rings", {"rt": [dict(angle_ring_deg=14.9)]}, {"rt": [dict(angle_ring_deg=15.0)]}),
+    ("rt_ruptures", {"rt": [dict(peel_share=0.29)]}, {"rt": [dict(peel_share=0.31)]}),
+    ("tr_radial", {"tr": [dict(angle_load_deg=70.5)]}, {"tr": [dict(angle_load_deg=70.0)]}),
+    ("tr_peels", {"tr": [dict(peel_share=0.51)]}, {"tr": [dict(peel_share=0.5)]}),
+    ("rt45_mix", {"rt45": [dict(peel_share=0.11)]}, {"rt45": [dict(peel_share=0.1)]}),
+    ("rt45_mix", {"rt45": [dict(peel_share=0.89)]}, {"rt45": [dict(peel_share=0.91)]}),
+    ("nail_tangential", {"nail": [dict(t_share=0.61)]}, {"nail": [dict(t_share=0.6)]}),
+    ("nail_leaves_contact", {"nail": [dict(n_outside=21)]}, {"nail": [dict(n_outside=20)]}),
+    # relative to RT: smoother than RT's crack
+    ("tr_smooth", {"tr": [dict(tortuosity=1.19)], "rt": [dict(tortuosity=1.2)]},
+     {"tr": [dict(tortuosity=1.2)], "rt": [dict(tortuosity=1.2)]}),
+])
+def test_rule_decides_both_ways(name, holds, fails):
+    rule = validate.RULE[name]
+    assert rule.holds(holds) and rule.verdict(holds) == rule.yes
+    assert not rule.holds(fails) and rule.verdict(fails) == rule.no
+
+
+@pytest.mark.filterwarnings("ignore:Mean of empty slice")
+def test_rule_statistics_over_the_seeds():
+    mean, low = validate.RULE["tr_peels"], validate.RULE["nail_leaves_contact"]
+    # the seed mean, NaN (a run without the measure) left out: (0.4 + 0.7) / 2 > 0.5
+    assert mean.holds({"tr": [dict(peel_share=0.4), dict(peel_share=0.7), dict(peel_share=NAN), dict()]})
+    assert not mean.holds({"tr": [dict(peel_share=0.4), dict(peel_share=0.55)]})     # mean 0.475
+    assert not mean.holds({"tr": [dict()]})                                          # no data: no
+    # the smallest seed value; a seed without the measure counts as 0 walls
+    assert low.holds({"nail": [dict(n_outside=300), dict(n_outside=21)]})
+    assert not low.holds({"nail": [dict(n_outside=300), dict(n_outside=5)]})
+    assert not low.holds({"nail": [dict(n_outside=300), dict()]})
+
+
+def test_rule_names_unique_and_calibration_rules_in_the_table():
+    assert len(validate.RULE) == len(validate.RULES)
+    assert set(validate.CALIBRATION_RULES) <= set(validate.RULE)
+    assert [validate.RULE[n].bound() for n in ("tr_peels", "rt_ruptures", "rt_along_rings", "rt45_mix", "tr_smooth")] \
+        == ["> 0.5", "< 0.3", "< 15", "in (0.1, 0.9)", "< RT"]
+
+
+def _tension(angle_ring=5.0, peel=0.1, angle_load=80.0, tort=1.2):
+    """A tension_result with the measures the summary reads (phases: radial/along/radial)."""
+    ph = [dict(radial=0.8, along_rings=0.1), dict(radial=0.2, along_rings=0.7), dict(radial=0.9, along_rings=0.0)]
+    return dict(angle_ring_deg=angle_ring, peel_share=peel, angle_load_deg=angle_load, tortuosity=tort,
+                peak_MPa=0.2, balance=1.0, disp_peak_um=3.0, n_rupture=10, n_peel=5,
+                phases_notch=ph, init_notch=0.5)
+
+
+def _measured(rt, tr, rt45, nail=None):
+    res = {"rt": {1: rt, 2: rt}, "tr": {1: tr, 2: tr}, "rt45": {1: rt45, 2: rt45}}
+    return validate.Measured(seeds=[1, 2], results=res, large={}, inward={1: rt45, 2: rt45}, inward_large={},
+                             p45={}, sweep=None, moduli=None, nail=nail)
+
+
+def _summary(m):
+    return validate.summary_section(m, validate.seed_means(m.results))
+
+
+def test_summary_verdicts_come_from_the_rules():
+    good = _measured(_tension(5.0, 0.1, tort=1.5), _tension(80.0, 0.7, 85.0, 1.1), _tension(30.0, 0.4))
+    rows = _summary(good)
+    assert "| RT: crack parallel to the rings | main crack 5° from the ring tangent | yes |" in rows
+    assert "| RT: wall rupture dominates | peel share 0.10 | yes |" in rows
+    assert any(r.startswith("| TR: straight radial crack | 85° to the load") and r.endswith("| direction yes; smoother than RT |")
+               for r in rows)
+    assert "| TR: fibre debonding (peeling) dominates | peel share 0.70 (7.0x RT) | yes |" in rows
+    assert "| RT45: mix of rupture and peeling | peel share 0.40 | yes |" in rows
+    assert rows[-1].endswith("| yes (the whole sequence in 2 of the 2 seeds alone) |")
+    bad = _measured(_tension(20.0, 0.35, tort=1.1), _tension(80.0, 0.45, 60.0, 1.5), _tension(30.0, 0.95))
+    rows = _summary(bad)
+    assert rows[4].endswith("| no |") and rows[5].endswith("| no |") and rows[8].endswith("| no |")
+    assert rows[6].endswith("| no; not smoother than RT by this measure |")
+    assert rows[7].endswith("| no: more peeling than RT, but not dominant |")
+
+
+def test_nail_row_and_discussion_follow_the_nail_rules():
+    crush = dict(n_broken=100, n_outside=10, t_share=0.5, anisotropy=1.0)
+    tangential = [dict(t_share=0.7, n_outside=50, anisotropy=2.0), dict(t_share=0.8, n_outside=40, anisotropy=2.0)]
+    row = validate.nail_row(tangential)
+    assert row.startswith("| nail: cracks mainly tangential | 75 ± 7 % ") and row.endswith("| yes |")
+    assert validate.nail_discussion(tangential[0], crush, tangential)[0].startswith("The damage leaves the contact zone and grows mainly")
+    crushed = [dict(t_share=0.7, n_outside=50), dict(t_share=0.9, n_outside=20)]     # one seed stays in the contact zone
+    assert validate.nail_row(crushed).endswith("| no |")
+    assert validate.nail_discussion(crushed[0], crush, crushed)[0].startswith("The walls fail where the disc")
+    isotropic = [dict(t_share=0.5, n_outside=50), dict(t_share=0.62, n_outside=40)]
+    assert validate.nail_row(isotropic).endswith("| no |")
+    assert "grows about as much along R as along T (56 %" in validate.nail_discussion(isotropic[0], crush, isotropic)[0]
+
+
+def test_one_table_for_the_calibration_and_the_summary(monkeypatch):
+    # moving one threshold of the table moves both the p1 pick and the summary's verdict
+    tr = {p[0]: [0.6, 0.6, 0.6] for p in validate.CAL_ALL_SEEDS}
+    rt = {p[0]: [0.1, 0.1, 0.1] for p in validate.CAL_ALL_SEEDS}
+    ang = {p[0]: [20.0, 20.0, 20.0] for p in validate.CAL_ALL_SEEDS}
+    ang[4e3] = [10.0, 10.0, 10.0]
+    m = _measured(_tension(20.0), _tension(80.0, 0.7, 85.0), _tension(30.0, 0.4))
+    assert validate.calibration_pick(_res(tr, rt, ang)) == 4e3
+    assert _summary(m)[4].endswith("| no |")
+    rule = validate.RULE["rt_along_rings"]
+    monkeypatch.setitem(validate.RULE, "rt_along_rings", validate.replace(rule, hi=25.0))
+    assert validate.calibration_pick(_res(tr, rt, ang)) == max(tr)
+    assert _summary(m)[4].endswith("| yes |")
+    assert "along the rings (< 25°)" in "\n".join(validate.calibration_section(None, 3))
+
+
+def test_calibration_section_states_the_rules():
+    text = "\n".join(validate.calibration_section(None, 3))
+    assert ("than it ruptures (peel share > 0.5) while RT stays rupture-dominated (< 0.3) with its crack\n"
+            "along the rings (< 15°), on the means over the seeds.") in text
+    assert text.endswith("(Sweep left out: --skip-calibration.)\n")
+
+
+def test_plan_runs_table():
+    ex = REPO / "nowhere"
+    full = validate.plan_runs(validate.parse_args(["--seeds", "1", "2", "3"]), ex)
+    groups = [g for g, *_ in full]
+    assert groups[:6] == ["large"] * 3 + ["inward_large"] * 3           # the long runs first
+    count = {g: groups.count(g) for g in validate.GROUPS}
+    assert count == dict(large=3, inward_large=3, inward=3, rt45_p1=6, tension=9, other=5, sweep=28)
+    assert len({(g, k) for g, k, *_ in full}) == len(full)
+    # every run has its own arguments, so its own directory
+    assert len({args[1:] for *_, args in full}) == len(full)
+    short = validate.plan_runs(validate.parse_args(["--seeds", "1", "2", "3", "--skip-calibration", "--skip-large",
+                                                    "--skip-moduli", "--skip-nail"]), ex)
+    assert len(full) - len(short) == 34 + 6 + 5                          # --skip-calibration's help: 34 runs
+    assert {g for g, *_ in short} == {"inward", "tension"}
