@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Benchmark fix gear against velocity Verlet (fix nve/bpm/sphere disc) on a honeycomb.
 
-Two cases on a regular Timoshenko honeycomb of ~20 000 nodes (own numpy generator):
+Two cases on a regular Timoshenko honeycomb of ~20 000 nodes (the specimen tool's lattice):
   vibrating - free lattice, from rest, smooth initial displacement + node rotations;
   loaded    - bottom row held (fix setforce 0 0 0), top row pulled by a constant
               force from t = 0 (step load), undamped.
@@ -38,45 +38,20 @@ VERLET = "nve/bpm/sphere disc"
 
 from common import locate_lmp as find_lmp  # noqa: E402
 
-
-def honeycomb(nx, ny, L=L_WALL):
-    """Regular honeycomb, nx*ny cells of 2 nodes, rows shifted to a rectangle. numpy only."""
-    s3 = math.sqrt(3.0)
-    j, i = np.meshgrid(np.arange(ny), np.arange(nx), indexing="ij")
-    shift = (j % 2) * s3 * L / 2        # zig-zag rows -> rectangular patch
-    ox = (i * s3 * L + shift).ravel()
-    oy = (1.5 * L * j).ravel()
-    nid = lambda ii, jj, b: 2 * (jj * nx + ii) + b + 1       # noqa: E731
-    x = np.empty(2 * nx * ny)
-    y = np.empty(2 * nx * ny)
-    x[0::2], y[0::2] = ox, oy
-    x[1::2], y[1::2] = ox, oy + L
-    bonds = [np.stack([nid(i, j, 0), nid(i, j, 1)], -1).reshape(-1, 2)]
-    # B(i,j) joins A of the row above: (i, j+1) and (i-1, j+1) for even j, (i+1, j+1), (i, j+1) odd
-    for di_even, di_odd in ((0, 1), (-1, 0)):
-        jj, ii = j[:-1], i[:-1]
-        di = np.where(jj % 2 == 0, di_even, di_odd)
-        ok = (ii + di >= 0) & (ii + di < nx)
-        bonds.append(np.stack([nid(ii, jj, 1)[ok], nid(ii + di, jj + 1, 0)[ok]], -1))
-    b = np.concatenate(bonds)
-    d = np.hypot(x[b[:, 0] - 1] - x[b[:, 1] - 1], y[b[:, 0] - 1] - y[b[:, 1] - 1])
-    assert np.allclose(d, L), "honeycomb generator: a wall is not of length L"
-    return x, y, b
+sys.path.insert(0, str(REPO / "tools"))
+from woodspec.lammps_io import read_dump, write_data as write_lammps_data  # noqa: E402
+from woodspec.lattice import HexLattice  # noqa: E402
 
 
 def write_data(path, nx, ny, margin=40.0):
-    x, y, b = honeycomb(nx, ny)
+    """Regular honeycomb (walls L_WALL) of about nx x ny cells: nx x ceil(ny/2) periods of
+    the specimen tool's lattice. Returns (nodes, beams, ymin, ymax)."""
+    lat = HexLattice(h=L_WALL, l=L_WALL, theta=math.radians(30.0))
+    pos, b, _ = lat.patch(0, nx, 0, (ny + 1) // 2)
+    x, y = pos[:, 0], pos[:, 1]
+    box = (x.min() - margin, x.max() + margin, y.min() - margin, y.max() + margin)
     with open(path, "w") as fh:
-        fh.write(f"honeycomb {nx}x{ny} for bench_gear\n\n{len(x)} atoms\n{len(b)} bonds\n"
-                 "1 atom types\n1 bond types\n"
-                 f"{x.min() - margin} {x.max() + margin} xlo xhi\n"
-                 f"{y.min() - margin} {y.max() + margin} ylo yhi\n-0.5 0.5 zlo zhi\n\n"
-                 "Atoms # bpm/sphere\n\n")
-        for n in range(len(x)):
-            fh.write(f"{n + 1} 1 1 2.0 1.0 {x[n]!r} {y[n]!r} 0\n")
-        fh.write("\nBonds\n\n")
-        for k, (p, q) in enumerate(b):
-            fh.write(f"{k + 1} 1 {p} {q}\n")
+        write_lammps_data(fh, f"honeycomb {nx}x{ny} for bench_gear", box, pos, 2.0, 1.0, bonds=b)
     return len(x), len(b), float(y.min()), float(y.max())
 
 
@@ -123,7 +98,7 @@ def run_lmp(lmp, cwd, script):
 
 
 def read_state(path):
-    a = np.loadtxt(path, skiprows=9)
+    a = read_dump(path, last=True).data
     a = a[np.argsort(a[:, 0])]
     th = 2.0 * np.arctan2(a[:, 4], a[:, 3])
     return a[:, 1], a[:, 2], th

@@ -2,9 +2,9 @@
 """Shared helpers of the WOODBEAM benchmarks (bench_scaling, bench_mpi, bench_skip).
 
 - specimen(): generate (and cache) a specimen with tools/woodspec_cli.py
-- scene_deck(): the LAMMPS input of the full fracture scene (beams + fix gear +
-  fix beam/break + viscous damping + output at the examples' rates), with switches
-  to leave parts out or add them (pair_style zero, per-beam dumps, balancing ...)
+- scene_deck(): the fracture scene of the examples (examples/common/tension.lmp,
+  included, with variables and an include file of the variant: parts left out or
+  added, pair_style zero, per-beam dumps, balancing ...)
 - run_lmp(): run build/lmp (optionally under mpirun and /usr/bin/time -v) and parse
   'Loop time', the 'MPI task timing breakdown', the memory line, neighbor-list info
   and the max RSS
@@ -12,6 +12,7 @@
   (the machine is shared and noisy: only ratios measured side by side are results);
   quiet=True waits before each run until no other process uses more than 1/4 core
 """
+import hashlib
 import json
 import math
 import os
@@ -28,6 +29,7 @@ BENCH = REPO / "bench"
 RESULTS = BENCH / "results"
 WORK = Path(os.environ.get("WOODBEAM_BENCH_WORK", str(BENCH / "work")))
 TOOL = REPO / "tools" / "woodspec_cli.py"
+TENSION = REPO / "examples" / "common" / "tension.lmp"   # the scene of every benchmark
 PY = "/usr/bin/python3"
 
 NODES_PER_MM2 = 2508.0      # default lattice (cell size 30 um, h/l 1.5, theta 12 deg)
@@ -94,6 +96,9 @@ def specimen(preset, name=None, args=(), workdir=None):
     if not (data.exists() and js.exists()):
         cmd = [PY, str(TOOL), preset, *map(str, args), "-o", str(data), "--json", str(js)]
         subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    if not data.with_suffix(".vars").exists():     # the deck's variables of the specimen
+        subprocess.run([PY, str(REPO / "examples" / "common" / "spec_vars.py"), str(js), str(data.with_suffix(".vars"))],
+                       check=True)
     return data, json.loads(js.read_text())
 
 
@@ -118,102 +123,96 @@ def ghost_cut(spec):
 
 
 # ----------------------------------------------------------------- decks
-def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, gear=True, damp=50.0,
-               thermo=1000, dump_every=2000, node_dump=True, beam_dump=True,
-               crack_dump=True, pair_zero=False, vel_T=1.0, dt=0.0008,
-               balance=None, processors=None, outdir="out", extra_pre="", extra_run="",
-               ghost="multi", dump_buffer_no=True, damp_in_gear=True, beam_style="beam"):
-    """Full fracture scene on a specimen. Periodic blocks just vibrate from a small
-    random velocity (no loading points); notched specimens are pulled through their
-    right loading point at 0.2 um/us (left one held). dump_every=0 switches off all
-    dumps; node_dump/beam_dump/crack_dump switch them one by one; beam_dump may be
-    an int (its own interval). ghost="multi": for specimens with loading points, comm
-    mode multi with the long cutoff (tie beams) only for the loading points (atom types
-    2, 3) and the lattice cutoff for the nodes (type 1); the tie beams are listed node
-    first, so with newton_bond on the owner of the node computes them. ghost="single":
-    one cutoff (the longest tie beam) for all atoms. dump_buffer_no: `dump_modify ...
-    buffer no` on every dump (as the example decks): no text copy of a snapshot in memory.
-    damp_in_gear: the drag and the 2d constraint by fix gear's `damp gamma gamma lattice
-    enforce2d` (one pass over the atoms, as examples/common/tension.lmp) instead of fix
-    viscous + viscous/sphere + enforce2d (identical results, test_gear_damp.py).
-    beam_style: the per-beam dump by WOODBEAM's dump beam (atom IDs and state written
-    straight into the dump buffer, as the example decks) or "local": dump local of LAMMPS'
-    compute bond/local + compute property/local (the same rows, test_dump_beam.py)."""
-    periodic = spec["box"].get("periodic", False)
-    lp = spec.get("loading_points")
+def _hook(data, kind, lines):
+    """Write the include file of a scene variant beside the specimen (named by its text);
+    its path, or 'none' without lines."""
+    if not lines:
+        return "none"
+    text = "\n".join(lines) + "\n"
+    path = Path(data).resolve().parent / f"{Path(data).stem}.{kind}.{hashlib.sha1(text.encode()).hexdigest()[:10]}.lmp"
+    if not path.exists():
+        path.write_text(text)
+    return str(path)
+
+
+def _dump_lines(steps, dump_every, node_dump, beam_dump, crack_dump, beam_style, dump_buffer_no, brk):
+    """hook_run lines that switch the deck's three dumps off, change their intervals or
+    buffering, or replace dump beam by dump local of compute bond/local + property/local."""
+    if not brk and dump_every and (node_dump or crack_dump):
+        raise ValueError("scene_deck: the node and crack dumps need fix beam/break (brk=True)")
     L = []
-    a = L.append
-    a("units micro\ndimension 2")
-    a("boundary p p p" if periodic else "boundary s s p")
+    want = {"nodes": node_dump, "beams": beam_dump, "cracks": crack_dump} if dump_every else {}
+    for name in ("nodes", "beams", "cracks"):
+        if not want.get(name):
+            L.append(f"undump {name}")
+        elif not dump_buffer_no:
+            L.append(f"dump_modify {name} buffer yes")
+    if want.get("beams"):
+        every = beam_dump if isinstance(beam_dump, int) and beam_dump is not True else dump_every
+        if beam_style == "local":
+            L += ["undump beams", "compute beam lattice bond/local b1 b2 b3 b4",
+                  "compute bat lattice property/local batom1 batom2",
+                  f"dump beams all local {every} out/beams.*.dump c_bat[1] c_bat[2] c_beam[1] c_beam[2] "
+                  "c_beam[3] c_beam[4]", f"dump_modify beams buffer {'no' if dump_buffer_no else 'yes'}"]
+        elif every != dump_every:
+            L.append(f"dump_modify beams every {every}")
+    return L
+
+
+def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, thermo=1000, dump_every=2000,
+               node_dump=True, beam_dump=True, crack_dump=True, pair_zero=False, vibrate=None,
+               balance=None, processors=None, extra_run="", ghost="multi", newton_bond="on",
+               dump_buffer_no=True, damp_in_gear=True, beam_style="beam", var=None):
+    """The fracture scene of the examples on a specimen: examples/common/tension.lmp
+    (include) with -var style overrides, `steps` steps in one run with the timing
+    breakdown (chunk = nsteps_max = steps, run_post yes, no final files), and the
+    benchmark's variants in an include file run before the first step (hook_run):
+
+    thermo interval; dump_every=0 switches off the deck's three dumps, node_dump/beam_dump/
+    crack_dump one by one (beam_dump may be an int: its own interval); dump_buffer_no=False:
+    `buffer yes`; beam_style="local": the per-beam dump by dump local of compute bond/local +
+    property/local instead of dump beam (the same rows, test_dump_beam.py); brk=False: no
+    fix beam/break (no node or crack dump then), brk_nevery its cadence; damp_in_gear=False:
+    the drag and the 2d constraint by fix viscous + viscous/sphere + enforce2d instead of fix
+    gear's keywords (identical results, test_gear_damp.py); pair_zero: pair_style zero with
+    that cutoff (True: 1.0); balance: dict(tiled=True, static=cmd, dynamic=cmd); processors:
+    a grid; extra_run: more commands; var: more deck variables (e.g. vel, t_ramp, damp).
+    Specimens without loading points (periodic blocks) are not pulled: they vibrate from
+    `velocity create 1 K` (vibrate=None: only those), have no grips and periodic boundaries.
+    Deck variables ghost and newton_bond as in the examples."""
+    lp = spec.get("loading_points")
+    periodic = spec["box"].get("periodic", False)
+    v = dict(preset="bench", spec=Path(data).stem, nsteps_max=steps, chunk=steps, run_post="yes", final="no",
+             dump_every=dump_every or steps, ghost=ghost, newton_bond=newton_bond, brk_every=brk_nevery)
+    if periodic:
+        v["boundary"] = '"p p p"'
+    if not lp:
+        v["grip"] = 0.0
+    box = [f"processors {processors}"] if processors else []
     if balance and balance.get("tiled"):
-        a("comm_style tiled")
-    if processors:
-        a(f"processors {processors}")
-    a("atom_style bpm/sphere\natom_modify map array sort 0 0.0\nspecial_bonds lj/coul 0.0 1.0 1.0\nbond_style timoshenko")
-    a(f"read_data {data}")
-    if lp and ghost == "multi":
-        a("neighbor 1.0 multi\nneigh_modify every 1000 delay 1000 check yes")
-        a(f"comm_modify vel yes mode multi cutoff/multi 1 {lattice_cut(spec)} cutoff/multi 2*3 {ghost_cut(spec)}")
-    else:
-        a("neighbor 1.0 bin\nneigh_modify every 1000 delay 1000 check yes")
-        a(f"comm_modify vel yes cutoff {ghost_cut(spec)}")
+        box.append("comm_style tiled")
+    run = [f"thermo {thermo}"]
+    if vibrate or (vibrate is None and not lp):
+        run.append("velocity lattice create 1.0 4711 dist gaussian")
+    run += _dump_lines(steps, dump_every, node_dump, beam_dump, crack_dump, beam_style, dump_buffer_no, brk)
     if pair_zero:
-        a(f"pair_style zero {1.0 if pair_zero is True else float(pair_zero)}\npair_coeff * *")
-    a("group lattice type 1")
-    if extra_pre:
-        a(extra_pre)
-    if balance and balance.get("static"):
-        a(balance["static"])
-    if lp:
-        a(f"group left id {lp['left_id']}\ngroup right id {lp['right_id']}")
-    if vel_T:
-        a(f"velocity lattice create {vel_T} 4711 dist gaussian")
-    fused = gear and damp_in_gear
-    if gear:
-        a("fix gear all gear disc" + (f" damp {damp} {damp} lattice" if fused and damp else "")
-          + (" enforce2d" if fused else ""))
-    else:
-        a("fix nve all nve/bpm/sphere disc")
-    if lp:
-        a("fix hold left setforce 0.0 0.0 0.0\nfix pull right setforce 0.0 0.0 0.0")
-        a("velocity right set 0.2 0.0 0.0")
-    if damp and not fused:
-        a(f"fix damp lattice viscous {damp}\nfix rdamp lattice viscous/sphere {damp}")
-    if not fused:
-        a("fix 2d all enforce2d")
-    a(f"timestep {dt}")
-    if balance and balance.get("dynamic"):
-        a(balance["dynamic"])
-    if brk:
-        ne = f" nevery {brk_nevery}" if brk_nevery != 1 else ""
-        a(f"fix brk lattice beam/break weibull 6 0.0055 4711 p2 2.0 peel 2.0e4 "
-          f"{spec['mean_wall_area']} {spec['ring_tangent_angle_deg']}{ne}")
-        a("thermo_style custom step time f_brk[1] f_brk[2] ebond ke")
-    else:
-        a("thermo_style custom step time ebond ke")
-    a(f"thermo_modify norm no flush yes\nthermo {thermo}")
-    if dump_every:
-        fbrk = " f_brk" if brk else ""
-        if node_dump:
-            a(f"dump nodes all custom {dump_every} {outdir}/nodes.*.dump id type x y z{fbrk}")
-            if dump_buffer_no:
-                a("dump_modify nodes buffer no")
-        if beam_dump:
-            be = beam_dump if isinstance(beam_dump, int) and beam_dump is not True else dump_every
-            if beam_style == "local":
-                a("compute beam lattice bond/local b1 b2 b3 b4\ncompute bat lattice property/local batom1 batom2")
-                a(f"dump beams all local {be} {outdir}/beams.*.dump c_bat[1] c_bat[2] c_beam[1] c_beam[2] c_beam[3] c_beam[4]")
-            else:
-                a(f"dump beams lattice beam {be} {outdir}/beams.*.dump atom1 atom2 strain phi_i phi_j N")
-            if dump_buffer_no:
-                a("dump_modify beams buffer no")
-        if crack_dump and brk:
-            a(f"dump cracks all local {dump_every} {outdir}/cracks.*.dump f_brk[*]")
-            if dump_buffer_no:
-                a("dump_modify cracks buffer no")
+        run += [f"pair_style zero {1.0 if pair_zero is True else float(pair_zero)}", "pair_coeff * *"]
+    if balance:
+        run += [balance[k] for k in ("static", "dynamic") if balance.get(k)]
+    if not brk:
+        run += ["unfix brk", "variable nrup equal 0", "variable npeel equal 0",
+                "thermo_style custom step time v_disp v_load ebond ke", "thermo_modify norm no flush yes"]
+    if not damp_in_gear:
+        run += ["fix gear all gear disc", "fix damp lattice viscous ${damp}",
+                "fix rdamp lattice viscous/sphere ${damp}", "fix 2d all enforce2d"]
     if extra_run:
-        a(extra_run)
-    a(f"run {steps}")
+        run.append(extra_run)
+    v.update(var or {})
+    v["hook_box"], v["hook_run"] = _hook(data, "box", box), _hook(data, "run", run)
+    L = [f"# bench scene (bench/common.py scene_deck): {TENSION.relative_to(REPO)} on {Path(data).name}"]
+    L += [f"variable {k} index {x}" for k, x in v.items()]
+    L += ["# hook_run:"] + [f"#   {ln}" for ln in "\n".join(run).splitlines()]
+    L.append(f"include {TENSION}")
     return "\n".join(L) + "\n"
 
 

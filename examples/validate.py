@@ -186,7 +186,7 @@ def tension_result(d, cfg, size="default", stem=None):
     m["phases"] = crack_metrics.growth_phases(cr, ring)
     # the crack from the notch (the paper describes that one) and where the damage starts
     tip = notch_tip(meta)
-    nc = crack_metrics.notch_crack(cr[:, 5:7], tip)
+    nc = crack_metrics.notch_crack(cr[:, crack_metrics.E.XY], tip)
     m["n_notch"] = int(nc.sum())
     m["phases_notch"] = crack_metrics.growth_phases(cr, ring, crack=nc)
     m["init_notch"] = crack_metrics.initiation_near(cr, tip, meta["notch"]["depth_um"])

@@ -3,8 +3,8 @@
 
 usage: crack_metrics.py CRACKS.dump [SPEC.json]
 
-Reads the last snapshot of a `dump local ... f_brk[*]` file (14 columns, see
-doc/fix_beam_break.rst) and prints a JSON dict:
+Reads the last snapshot of a `dump local ... f_brk[*]` file (the 14 columns of
+tools/woodspec/events.py, doc/fix_beam_break.rst) and prints a JSON dict:
 
 * n_broken, n_rupture, n_peel, peel_share: counts of the mechanisms (all broken beams);
 * main crack = the largest cluster of broken-beam midpoints, two midpoints being
@@ -50,20 +50,10 @@ import numpy as np
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-COLS = ["step", "time", "atom1", "atom2", "mechanism", "x", "y", "strain", "phi_i",
-        "phi_j", "eps_d", "measure", "N", "energy"]
-
-
-def read_cracks(path):
-    """(n, 14) array of the last snapshot of a cracks dump local file."""
-    lines = Path(path).read_text().splitlines()
-    starts = [i for i, l in enumerate(lines) if l.startswith("ITEM: ENTRIES")]
-    if not starts:
-        return np.zeros((0, 14))
-    s = starts[-1]
-    rows = [l.split() for l in lines[s + 1:] if l.strip() and not l.startswith("ITEM")]
-    return np.array(rows, dtype=float).reshape(len(rows), -1)
-
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from woodspec import events as E  # noqa: E402  (the 14 columns of a crack dump)
+from woodspec.lammps_io import atom_positions, read_data  # noqa: E402
+from woodspec.lammps_io import read_events as read_cracks  # noqa: E402,F401  ((n, 14) last snapshot)
 
 def fold(a):
     """Angle between two undirected lines, in [0, 90] degrees."""
@@ -103,8 +93,8 @@ def initiation_near(cr, tip, radius_um, frac=0.1):
     within radius_um of the notch tip: 1 = damage starts at the notch."""
     if len(cr) == 0:
         return float("nan")
-    first = np.argsort(cr[:, 0], kind="stable")[:max(1, int(round(frac * len(cr))))]
-    return float((np.hypot(*(cr[first, 5:7] - tip).T) < radius_um).mean())
+    first = np.argsort(cr[:, E.STEP], kind="stable")[:max(1, int(round(frac * len(cr))))]
+    return float((np.hypot(*(cr[first, E.XY] - tip).T) < radius_um).mean())
 
 
 def principal_angle(p):
@@ -118,10 +108,10 @@ def growth_phases(cr, ring_angle, link_um=45.0, local_um=75.0, nphase=3, crack=N
     """[{"radial": share, "along_rings": share, "n": walls}] of a crack's walls in nphase
     parts of their breaking order (see the module doc); crack: mask of the crack's walls
     (default: the main crack)."""
-    main = main_crack(cr[:, 5:7], link_um) if crack is None else np.asarray(crack, bool)
+    main = main_crack(cr[:, E.XY], link_um) if crack is None else np.asarray(crack, bool)
     if main.sum() < 3 * nphase:
         return []
-    p, step = cr[main, 5:7], cr[main, 0]
+    p, step = cr[main, E.XY], cr[main, E.STEP]
     tree = cKDTree(p)
     a = np.array([fold(principal_angle(p[tree.query_ball_point(q, local_um)]) - ring_angle) for q in p])
     order = np.argsort(step, kind="stable")
@@ -133,15 +123,15 @@ def metrics(cr, ring_angle=None, link_um=45.0, bin_um=30.0):
     out = dict(n_broken=int(len(cr)))
     if len(cr) == 0:
         return out
-    mech = cr[:, 4].astype(int)
-    out["n_rupture"] = int((mech == 1).sum())
-    out["n_peel"] = int((mech == 2).sum())
+    mech = cr[:, E.MECH].astype(int)
+    out["n_rupture"] = int((mech == E.RUPTURE).sum())
+    out["n_peel"] = int((mech == E.PEEL).sum())
     out["peel_share"] = out["n_peel"] / len(cr)
-    xy = cr[:, 5:7]
+    xy = cr[:, E.XY]
     main = main_crack(xy, link_um)
     p = xy[main]
     out["n_main"] = int(main.sum())
-    out["peel_share_main"] = float((mech[main] == 2).mean())
+    out["peel_share_main"] = float((mech[main] == E.PEEL).mean())
     if len(p) < 3:
         return out
     c = p - p.mean(axis=0)
@@ -163,20 +153,6 @@ def metrics(cr, ring_angle=None, link_um=45.0, bin_um=30.0):
     return out
 
 
-def data_positions(path):
-    """{atom ID: (x, y)} from the Atoms section of a LAMMPS data file (bpm/sphere:
-    id mol type diameter density x y z)."""
-    lines = Path(path).read_text().splitlines()
-    k = next(n for n, l in enumerate(lines) if l.split()[:1] == ["Atoms"])
-    pos = {}
-    for l in lines[k + 2:]:
-        if not l.strip():
-            break
-        p = l.split()
-        pos[int(p[0])] = (float(p[5]), float(p[6]))
-    return pos
-
-
 def rise_balance(ld, lo=0.3, hi=0.9):
     """Held / pulled loading point load in the samples of a load-displacement record (the
     tension decks' CSV: load_nN, load_left_nN) on the rise to the peak, between lo and hi
@@ -192,28 +168,15 @@ def wall_families(cr, data_file, ring_angle):
     out = {f"{f}_{m}": 0 for f in "tr" for m in ("rupture", "peel")}
     if len(cr) == 0:
         return out
-    pos = data_positions(data_file)
-    d = np.array([np.subtract(pos[int(b)], pos[int(a)]) for a, b in zip(cr[:, 2], cr[:, 3])])
+    pos = atom_positions(data_file)
+    d = pos[cr[:, E.ATOM2].astype(np.int64)] - pos[cr[:, E.ATOM1].astype(np.int64)]
     ang = (np.degrees(np.arctan2(d[:, 1], d[:, 0])) - ring_angle) % 180.0
     along_t = np.minimum(ang, 180.0 - ang) < 45.0
-    mech = cr[:, 4].astype(int)
+    mech = cr[:, E.MECH].astype(int)
     for fam, sel in (("t", along_t), ("r", ~along_t)):
-        out[f"{fam}_rupture"] = int(((mech == 1) & sel).sum())
-        out[f"{fam}_peel"] = int(((mech == 2) & sel).sum())
+        out[f"{fam}_rupture"] = int(((mech == E.RUPTURE) & sel).sum())
+        out[f"{fam}_peel"] = int(((mech == E.PEEL) & sel).sum())
     return out
-
-
-def read_bonds(data):
-    """Bond list (id, type, i, j) of a LAMMPS data file."""
-    lines = Path(data).read_text().splitlines()
-    k = next(i for i, l in enumerate(lines) if l.strip() == "Bonds")
-    rows = []
-    for l in lines[k + 2:]:
-        p = l.split()
-        if not p:
-            break
-        rows.append([int(v) for v in p[:4]])
-    return np.array(rows, dtype=np.int64)
 
 
 def thick_wall_shares(cr, data_file, meta, q=0.8):
@@ -222,7 +185,7 @@ def thick_wall_shares(cr, data_file, meta, q=0.8):
     peeled and of the ruptured walls (NaN for a mechanism with no event)."""
     bt = meta["bond_types"]
     tw = np.asarray(bt["thickness_um"], dtype=float)
-    b = read_bonds(data_file)[:, 1:]
+    b = read_data(data_file)["bonds"][:, 1:]
     walls = b[(b[:, 0] >= bt["walls"][0]) & (b[:, 0] <= bt["walls"][1])]   # not the ties
     w_all = tw[walls[:, 0] - 1]
     thick = float(np.quantile(w_all, q))
@@ -231,10 +194,10 @@ def thick_wall_shares(cr, data_file, meta, q=0.8):
                thick_peel=float("nan"), thick_rupture=float("nan"))
     if len(cr) == 0:
         return out
-    ij = np.sort(cr[:, 2:4].astype(int), axis=1)
+    ij = np.sort(cr[:, E.ATOMS].astype(int), axis=1)
     w = tw[np.array([key[(a, b)] for a, b in ij]) - 1]
-    mech = cr[:, 4].astype(int)
-    for m, name in ((2, "thick_peel"), (1, "thick_rupture")):
+    mech = cr[:, E.MECH].astype(int)
+    for m, name in ((E.PEEL, "thick_peel"), (E.RUPTURE, "thick_rupture")):
         if (mech == m).any():
             out[name] = float((w[mech == m] >= thick).mean())
     return out

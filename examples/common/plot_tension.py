@@ -15,19 +15,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
-from crack_metrics import read_bonds  # noqa: E402  (same folder)
-
-
-def read_dump_last(path):
-    """(columns, array) of the last snapshot of a dump custom/local file."""
-    lines = Path(path).read_text().splitlines()
-    starts = [i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS") or l.startswith("ITEM: ENTRIES")]
-    if not starts:
-        return [], np.zeros((0, 0))
-    s = starts[-1]
-    cols = lines[s].split()[2:]
-    rows = [l.split() for l in lines[s + 1:] if l and not l.startswith("ITEM")]
-    return cols, np.array(rows, dtype=float).reshape(len(rows), len(cols))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from woodspec import events as E  # noqa: E402
+from woodspec.lammps_io import read_data, read_dump, read_events  # noqa: E402
 
 
 def plot_load(spec, out):
@@ -50,27 +40,24 @@ def plot_load(spec, out):
 
 
 def plot_cracks(spec, out, data):
-    cols, nodes = read_dump_last(out / "nodes.final.dump")
-    idc, xc, yc = cols.index("id"), cols.index("x"), cols.index("y")
-    ids = nodes[:, idc].astype(np.int64)
+    nodes = read_dump(out / "nodes.final.dump", last=True)
+    ids = nodes.column("id").astype(np.int64)
     pos = np.zeros((ids.max() + 1, 2))
-    pos[ids] = nodes[:, [xc, yc]]
-    bonds = read_bonds(data)
-    ccols, cr = read_dump_last(out / "cracks.final.dump")
+    pos[ids] = np.column_stack([nodes.column("x"), nodes.column("y")])
+    bonds = read_data(data)["bonds"]
+    cr = read_events(out / "cracks.final.dump")
     broken = {}
-    if cr.size:
-        for row in cr:
-            a, b, mech = int(row[2]), int(row[3]), int(row[4])
-            broken[(min(a, b), max(a, b))] = mech
+    for a, b, mech in zip(cr[:, E.ATOM1].astype(int), cr[:, E.ATOM2].astype(int), cr[:, E.MECH].astype(int)):
+        broken[(min(a, b), max(a, b))] = mech
     key = [(min(a, b), max(a, b)) for a, b in bonds[:, 2:4]]
     mech = np.array([broken.get(k, 0) for k in key])
-    lp = set(np.unique(nodes[nodes[:, cols.index("type")] > 1][:, idc].astype(int)))
+    lp = set(ids[nodes.column("type") > 1].tolist())
     tie = np.array([a in lp or b in lp for a, b in bonds[:, 2:4]])
     seg = np.stack([pos[bonds[:, 2]], pos[bonds[:, 3]]], axis=1) * 1e-3
     fig, ax = plt.subplots(figsize=(10, 5.5))
     ok = (mech == 0) & ~tie
     ax.add_collection(LineCollection(seg[ok], colors="0.6", linewidths=0.3))
-    for m, c, lab in ((1, "red", "wall rupture"), (2, "blue", "peeling")):
+    for m, c, lab in ((E.RUPTURE, "red", "wall rupture"), (E.PEEL, "blue", "peeling")):
         sel = mech == m
         ax.add_collection(LineCollection(seg[sel], colors=c, linewidths=1.2, label=f"{lab} ({sel.sum()})"))
     ax.autoscale()

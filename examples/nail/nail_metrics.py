@@ -18,7 +18,9 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "common"))
-import crack_metrics  # noqa: E402
+import crack_metrics  # noqa: E402  (puts tools/ on the path)
+from woodspec import events as E  # noqa: E402
+from woodspec.lammps_io import read_dump  # noqa: E402
 
 
 def metrics(deck, out=None, spec="nail_default"):
@@ -32,10 +34,10 @@ def metrics(deck, out=None, spec="nail_default"):
     m = dict(radius_um=R, n_broken=int(len(cr)))
     if len(cr) == 0:
         return m
-    mech = cr[:, 4].astype(int)
-    m["n_rupture"], m["n_peel"] = int((mech == 1).sum()), int((mech == 2).sum())
+    mech = cr[:, E.MECH].astype(int)
+    m["n_rupture"], m["n_peel"] = int((mech == E.RUPTURE).sum()), int((mech == E.PEEL).sum())
     m["peel_share"] = m["n_peel"] / len(cr)
-    d = cr[:, 5:7] - c
+    d = cr[:, E.XY] - c
     r = np.hypot(d[:, 0], d[:, 1])
     out_ = r > R + 30.0
     m["n_outside"] = int(out_.sum())
@@ -63,16 +65,12 @@ def plot(deck, out, spec="nail_default"):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     cr = crack_metrics.read_cracks(Path(out) / "cracks.final.dump")
-    cols, nodes = None, None
-    lines = (Path(out) / "nodes.final.dump").read_text().splitlines()
-    k = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    cols = lines[k].split()[2:]
-    nodes = np.array([l.split() for l in lines[k + 1:]], dtype=float)
+    nodes = read_dump(Path(out) / "nodes.final.dump", last=True)
     fig, ax = plt.subplots(figsize=(6.5, 6))
-    ax.scatter(nodes[:, cols.index("x")] * 1e-3, nodes[:, cols.index("y")] * 1e-3, s=0.3, c="0.75")
-    for mech, col, lab in ((1, "red", "wall rupture"), (2, "blue", "peeling")):
-        s = cr[:, 4] == mech if len(cr) else np.zeros(0, bool)
-        ax.scatter(cr[s, 5] * 1e-3, cr[s, 6] * 1e-3, s=4, c=col, label=f"{lab} ({s.sum()})")
+    ax.scatter(nodes.column("x") * 1e-3, nodes.column("y") * 1e-3, s=0.3, c="0.75")
+    for mech, col, lab in ((E.RUPTURE, "red", "wall rupture"), (E.PEEL, "blue", "peeling")):
+        s = cr[:, E.MECH] == mech
+        ax.scatter(cr[s, E.XY][:, 0] * 1e-3, cr[s, E.XY][:, 1] * 1e-3, s=4, c=col, label=f"{lab} ({s.sum()})")
     ax.set_aspect("equal")
     ax.set_xlabel("x = R (mm)")
     ax.set_ylabel("y = T (mm)")

@@ -1,61 +1,30 @@
 """LAMMPS data file (atom_style bpm/sphere, units micro, dimension 2) and JSON
-sidecar writers, a minimal data-file reader (for tests) and atomic file output."""
+sidecar writers and atomic file output (the file formats: lammps_io)."""
 import contextlib
 import json
-import math
 import os
 import tempfile
 
 import numpy as np
 
+from . import lammps_io
+from .lammps_io import read_data  # noqa: F401  (woodspec.read_data)
+
 FMT = "%.10g"       # bond coefficients
 FMT_X = "%.12g"     # atoms (diameter, density, x, y) and box: 1e-8 um at 10 mm
-
-
-def _g(v):
-    return FMT % v
-
-
-def _gx(v):
-    return FMT_X % v
-
-
-def _lines(fmt, *cols):
-    """Format rows (column-wise Python lists) with ``fmt``; one string per row."""
-    return [fmt % row for row in zip(*cols)]
 
 
 def write_data(spec, fh):
     """Write the specimen as a LAMMPS data file to the text stream ``fh``."""
     p = spec.params
     (xlo, xhi), (ylo, yhi) = spec.box
-    n, nb = spec.n_atoms, len(spec.bonds)
     nt = len(spec.type_w)
-    fh.write(f"LAMMPS data file: WOODBEAM specimen ({spec.meta['tool']}) preset {p.preset} "
-             f"beta {_g(p.beta_deg)} periodic {int(p.periodic)}\n\n")
-    fh.write(f"{n} atoms\n{nb} bonds\n3 atom types\n{nt} bond types\n\n")
-    fh.write(f"{_gx(xlo)} {_gx(xhi)} xlo xhi\n{_gx(ylo)} {_gx(yhi)} ylo yhi\n-0.5 0.5 zlo zhi\n\n")
-
-    fh.write("Bond Coeffs # timoshenko\n\n")
-    for t, w in enumerate(spec.type_w.tolist(), start=1):
-        fh.write(f"{t} {_g(p.Ec)} {_g(w)} {_g(p.depth_um)} {_g(p.Gc)}\n")
-    fh.write("\nAtoms # bpm/sphere\n\n")
-    r = spec.radius
-    dens = spec.lammps_density
-    ids = range(1, n + 1)
-    rows = _lines("%d 1 %d " + FMT_X + " " + FMT_X + " " + FMT_X + " " + FMT_X + " 0", ids,
-                  spec.atype.tolist(), (2.0 * r).tolist(), dens.tolist(),
-                  spec.pos[:, 0].tolist(), spec.pos[:, 1].tolist())
-    fh.write("\n".join(rows))
-    del rows
-    fh.write("\n\nBonds\n\n")
-    CH = 500000
-    for s in range(0, nb, CH):
-        b = spec.bonds[s:s + CH] + 1
-        rows = _lines("%d %d %d %d", range(s + 1, s + len(b) + 1), spec.btype[s:s + CH].tolist(),
-                      b[:, 0].tolist(), b[:, 1].tolist())
-        fh.write("\n".join(rows))
-        fh.write("\n")
+    coeffs = np.column_stack([np.full(nt, p.Ec), spec.type_w, np.full(nt, p.depth_um), np.full(nt, p.Gc)])
+    title = (f"LAMMPS data file: WOODBEAM specimen ({spec.meta['tool']}) preset {p.preset} "
+             f"beta {FMT % p.beta_deg} periodic {int(p.periodic)}")
+    lammps_io.write_data(fh, title, (xlo, xhi, ylo, yhi), spec.pos, 2.0 * spec.radius, spec.lammps_density,
+                         bonds=spec.bonds, bond_type=spec.btype, atom_type=spec.atype, atom_types=3,
+                         bond_types=nt, coeffs=coeffs, fmt=FMT_X, coeff_fmt=FMT)
 
 
 def json_text(spec):
@@ -98,48 +67,3 @@ def write_outputs(spec, data_path, json_path=None, png_path=None):
         if png_path:
             from .plot import plot_specimen
             plot_specimen(spec, tmps[i], fmt="png")
-
-
-def read_data(path):
-    """Minimal reader for the files written here: returns a dict with the header
-    counts (natoms, nbonds, atom_types, bond_types), xbox/ybox/zbox, 'atoms' (n, 8) float array [id mol type diam dens x y z], 'bonds' (m, 4) int
-    array and 'bond_coeffs' (k, 5) float array."""
-    out = {}
-    sections = {}
-    with open(path) as fh:
-        lines = fh.read().split("\n")
-    i = 1
-    keys = {"atoms": "natoms", "bonds": "nbonds", "atom types": "atom_types", "bond types": "bond_types"}
-    while i < len(lines):
-        s = lines[i].strip()
-        i += 1
-        if not s:
-            continue
-        if s[0].isalpha():
-            break
-        for k, name in keys.items():
-            if s.endswith(k) and len(s.split()) == len(k.split()) + 1:
-                out[name] = int(s.split()[0])
-        for ax in "xyz":
-            if s.endswith(f"{ax}lo {ax}hi"):
-                v = s.split()
-                out[f"{ax}box"] = (float(v[0]), float(v[1]))
-    i -= 1
-    cur = None
-    while i < len(lines):
-        s = lines[i].strip()
-        i += 1
-        if not s:
-            continue
-        head = s.split("#")[0].strip()
-        if head in ("Atoms", "Bonds", "Bond Coeffs"):
-            cur = head
-            sections[cur] = (s, [])
-            continue
-        sections[cur][1].append(s)
-    out["atoms_header"] = sections["Atoms"][0]
-    out["bond_coeffs_header"] = sections["Bond Coeffs"][0]
-    out["atoms"] = np.array([[float(v) for v in r.split()] for r in sections["Atoms"][1]])
-    out["bonds"] = np.array([[int(v) for v in r.split()] for r in sections["Bonds"][1]], dtype=np.int64)
-    out["bond_coeffs"] = np.array([[float(v) for v in r.split()] for r in sections["Bond Coeffs"][1]])
-    return out

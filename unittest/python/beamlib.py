@@ -1,8 +1,9 @@
 """Small helpers for the bond_style timoshenko tests.
 
-* honeycomb lattices (finite patch or periodic box) in the Gibson--Ashby
-  convention: x1 = x perpendicular to the ``h`` walls, x2 = y along them;
-* a writer for ``atom_style bpm/sphere`` data files (``Atoms # bpm/sphere``
+* honeycomb lattices (finite patch or periodic box) from the specimen tool's
+  generator, Gibson--Ashby convention: x1 = x perpendicular to the ``h`` walls, x2 = y
+  along them;
+* ``atom_style bpm/sphere`` data files through woodspec.lammps_io (``Atoms # bpm/sphere``
   lines are ``id mol type diameter density x y z``; LAMMPS sets
   rmass = density * 4/3 pi r^3);
 * the common input header and helpers that drive an in-process LAMMPS
@@ -14,65 +15,29 @@ import math
 
 import numpy as np
 
+from woodspec.lammps_io import write_data as write_lammps_data
+from woodspec.lattice import HexLattice
+
 # --- lattices -------------------------------------------------------------
 
 
-def honeycomb(nx, ny, l, h=None, theta_deg=30.0, periodic=False, origin=None):
-    """Honeycomb of nx x ny rectangular periods (4 nodes, 6 walls each).
+def honeycomb(nx, ny, l, h=None, theta_deg=30.0, periodic=False):
+    """Honeycomb of nx x ny rectangular periods (4 nodes, 6 walls each): the specimen
+    tool's lattice (woodspec.HexLattice.patch), h walls along y, l walls at theta to x.
 
-    Period: 2 l cos(theta) along x, 2 (h + l sin(theta)) along y. Node basis
-    A0 = (0, 0), B0 = (0, h), A1 = (l c, h + l s), B1 = (l c, 2h + l s) (+ origin).
-    Walls: A0-B0, A1-B1 (the h walls, along y) and the inclined walls
-    B0-A1, B0-A1(i-1), B1-A0(i+1, j+1), B1-A0(i, j+1).
-
+    Period: 2 l cos(theta) along x, 2 (h + l sin(theta)) along y.
     Returns dict(pos (n,2), bonds (m,2) 0-based, kind (m,) 0 = h wall, 1 = l wall,
-    box (xlo, xhi, ylo, yhi), a=(ax, ay) period lengths).
+    box (xlo, xhi, ylo, yhi): the periodic box, or the nodes' extent + l, a=(ax, ay)).
     """
     h = l if h is None else h
-    th = math.radians(theta_deg)
-    lc, ls = l * math.cos(th), l * math.sin(th)
-    ax, ay = 2.0 * lc, 2.0 * (h + ls)
-    if origin is None:
-        origin = (0.5 * lc, 0.5 * h)
-    basis = np.array([[0.0, 0.0], [0.0, h], [lc, h + ls], [lc, 2 * h + ls]]) + np.asarray(origin)
-    walls = ((0, 1, 0, 0, 0), (2, 3, 0, 0, 0), (1, 2, 0, 0, 1), (1, 2, -1, 0, 1),
-             (3, 0, 1, 1, 1), (3, 0, 0, 1, 1))
-
-    def idx(i, j, k):
-        return (j * nx + i) * 4 + k
-
-    pos = np.zeros((4 * nx * ny, 2))
-    for j in range(ny):
-        for i in range(nx):
-            for k in range(4):
-                pos[idx(i, j, k)] = basis[k] + (i * ax, j * ay)
-    bonds, kind = [], []
-    for j in range(ny):
-        for i in range(nx):
-            for ka, kb, di, dj, kd in walls:
-                i2, j2 = i + di, j + dj
-                if periodic:
-                    i2 %= nx
-                    j2 %= ny
-                elif not (0 <= i2 < nx and 0 <= j2 < ny):
-                    continue
-                bonds.append((idx(i, j, ka), idx(i2, j2, kb)))
-                kind.append(kd)
-    bonds = np.array(bonds, dtype=int)
-    kind = np.array(kind, dtype=int)
+    lat = HexLattice(h=h, l=l, theta=math.radians(theta_deg))
+    pos, bonds, kind = lat.patch(0, nx, 0, ny, periodic=periodic)
     if periodic:
-        box = (0.0, nx * ax, 0.0, ny * ay)
+        box = (0.0, nx * lat.a1, 0.0, ny * lat.a2)
     else:
-        # drop nodes without walls, renumber
-        used = np.zeros(len(pos), bool)
-        used[bonds.ravel()] = True
-        new = -np.ones(len(pos), int)
-        new[used] = np.arange(used.sum())
-        pos = pos[used]
-        bonds = new[bonds]
-        m = l
-        box = (pos[:, 0].min() - m, pos[:, 0].max() + m, pos[:, 1].min() - m, pos[:, 1].max() + m)
-    return dict(pos=pos, bonds=bonds, kind=kind, box=box, a=(ax, ay), l=l, h=h, theta=th)
+        box = (pos[:, 0].min() - l, pos[:, 0].max() + l, pos[:, 1].min() - l, pos[:, 1].max() + l)
+    return dict(pos=pos, bonds=bonds, kind=kind.astype(int), box=box, a=(lat.a1, lat.a2), l=l, h=h,
+                theta=lat.theta)
 
 
 def chain(n, L, angle_deg=0.0, origin=(0.0, 0.0)):
@@ -88,32 +53,12 @@ def chain(n, L, angle_deg=0.0, origin=(0.0, 0.0)):
 
 def write_data(path, pos, bonds, box, diameter=1.0, density=1.0, bond_types=None,
                tilt=None, nbondtypes=None, comment="WOODBEAM test lattice"):
-    """Write an ``atom_style bpm/sphere`` data file (2d: z = 0, box z = [-0.5, 0.5]).
-
-    ``pos`` (n,2), ``bonds`` (m,2) 0-based; IDs written 1-based. ``diameter`` and
-    ``density`` may be scalars or per-atom arrays. ``tilt`` is the xy tilt factor
-    (a triclinic box is written whenever tilt is not None)."""
-    pos = np.asarray(pos, float)
-    bonds = np.asarray(bonds, int)
-    n, m = len(pos), len(bonds)
-    dia = np.broadcast_to(np.asarray(diameter, float), (n,))
-    rho = np.broadcast_to(np.asarray(density, float), (n,))
-    bt = np.ones(m, int) if bond_types is None else np.asarray(bond_types, int)
-    nbt = nbondtypes or (int(bt.max()) if m else 1)
-    xlo, xhi, ylo, yhi = box
-    lines = [f"# {comment}", "", f"{n} atoms", f"{m} bonds", "1 atom types", f"{nbt} bond types",
-             "", f"{xlo!r} {xhi!r} xlo xhi", f"{ylo!r} {yhi!r} ylo yhi", "-0.5 0.5 zlo zhi"]
-    if tilt is not None:
-        lines.append(f"{float(tilt)!r} 0.0 0.0 xy xz yz")
-    lines += ["", "Atoms # bpm/sphere", ""]
-    for i in range(n):
-        lines.append(f"{i + 1} 1 1 {dia[i]!r} {rho[i]!r} {pos[i, 0]!r} {pos[i, 1]!r} 0.0")
-    if m:
-        lines += ["", "Bonds", ""]
-        for k in range(m):
-            lines.append(f"{k + 1} {bt[k]} {bonds[k, 0] + 1} {bonds[k, 1] + 1}")
+    """Write an ``atom_style bpm/sphere`` data file (woodspec.lammps_io.write_data, all
+    digits). ``pos`` (n,2), ``bonds`` (m,2) 0-based; ``diameter`` and ``density`` scalars
+    or per-atom arrays; ``tilt``: the xy tilt factor of a triclinic box."""
     with open(path, "w") as fh:
-        fh.write("\n".join(lines) + "\n")
+        write_lammps_data(fh, f"# {comment}", box, pos, diameter, density, bonds=bonds, bond_type=bond_types,
+                          bond_types=nbondtypes, tilt=tilt)
 
 
 def header(data, coeffs="1 1000.0 0.2 1.0", boundary="f f p", newton="on", extra=""):

@@ -9,6 +9,9 @@ import math
 
 import pytest
 
+from woodspec.events import COL
+from woodspec.lammps_io import read_events
+
 M64 = (1 << 64) - 1
 E, W, D, L = 1000.0, 1.0, 1.0, 10.0
 M_WB, EPS0, SEED = 6.0, 0.0055, 12345
@@ -70,14 +73,8 @@ def write_two(d, x2=L, y2=0.0):
 
 
 def events(res):
-    """Rows of the last snapshot of the (cumulative) event dump written below."""
-    rows = []
-    for line in (res.cwd / "dump.events").read_text().splitlines():
-        if line.startswith("ITEM: ENTRIES"):
-            rows = []
-        elif not line.startswith("ITEM") and len(line.split()) == 14:
-            rows.append([float(v) for v in line.split()])
-    return rows
+    """(n, 14) rows of the last snapshot of the (cumulative) event dump written below."""
+    return read_events(res.cwd / "dump.events")
 
 
 def head(**kw):
@@ -98,17 +95,17 @@ run 100
     res = lmp(script)
     ev = events(res)
     assert len(ev) == 1, ev
-    step, _, id1, id2, mech = ev[0][:5]
+    step, id1, id2, mech = (ev[0][COL[k]] for k in ("step", "atom1", "atom2", "mechanism"))
     eps_d = threshold(1, 2)
     # strain at step s is s*rate*dt/L; the first s with strain >= eps_d
     expected = math.ceil(eps_d * L / (rate * 1e-3) - 1e-9)
     assert (id1, id2, mech) == (1, 2, 1)
     assert step == expected
-    assert ev[0][10] == pytest.approx(eps_d, rel=1e-12)
-    assert ev[0][7] >= eps_d and (step - 1) * rate * 1e-3 / L < eps_d
+    assert ev[0][COL["eps_d"]] == pytest.approx(eps_d, rel=1e-12)
+    assert ev[0][COL["strain"]] >= eps_d and (step - 1) * rate * 1e-3 / L < eps_d
     # released energy = 1/2 EA/L u^2 at the breaking step
     u = step * rate * 1e-3
-    assert ev[0][13] == pytest.approx(0.5 * E * W * D / L * u * u, rel=1e-9)
+    assert ev[0][COL["energy"]] == pytest.approx(0.5 * E * W * D / L * u * u, rel=1e-9)
     th = res.thermo()
     assert th["f_br[1]"][-1] == 1 and th["f_br[2]"][-1] == 0 and th["f_br[3]"][-1] == 1
 
@@ -130,9 +127,9 @@ run 100
     dphi = 2 * math.pi * 1e-3 / period
     eps_d = threshold(1, 2)
     expected = math.ceil(p2 * eps_d / dphi - 1e-9)
-    assert ev[0][0] == expected
-    assert abs(ev[0][9]) == pytest.approx(expected * dphi, rel=1e-9)
-    assert ev[0][11] >= 1.0 and (expected - 1) * dphi / (p2 * eps_d) < 1.0
+    assert ev[0][COL["step"]] == expected
+    assert abs(ev[0][COL["phi_j"]]) == pytest.approx(expected * dphi, rel=1e-9)
+    assert ev[0][COL["measure"]] >= 1.0 and (expected - 1) * dphi / (p2 * eps_d) < 1.0
 
 
 @pytest.mark.parametrize("crush", ["no", "yes"])
@@ -158,11 +155,11 @@ run 100
     eps_d = threshold(1, 2)
     assert 100 * dphi > 2.5 * p2 * eps_d    # the rotation goes well past the threshold
     if crush == "no":
-        assert ev == []
+        assert len(ev) == 0
         assert res.thermo()["f_br[1]"][-1] == 0
     else:
-        assert len(ev) == 1 and ev[0][0] == math.ceil(p2 * eps_d / dphi - 1e-9)
-        assert ev[0][7] == pytest.approx(-1e-3, rel=1e-9)
+        assert len(ev) == 1 and ev[0][COL["step"]] == math.ceil(p2 * eps_d / dphi - 1e-9)
+        assert ev[0][COL["strain"]] == pytest.approx(-1e-3, rel=1e-9)
 
 
 @pytest.mark.parametrize("gamma_deg", [15.0, 45.0, 75.0])
@@ -196,10 +193,10 @@ run {expected + 20}
 """
     ev = events(lmp(script))
     assert len(ev) == 1
-    assert ev[0][0] == expected
-    assert ev[0][11] == pytest.approx(measure(expected), rel=1e-9)
+    assert ev[0][COL["step"]] == expected
+    assert ev[0][COL["measure"]] == pytest.approx(measure(expected), rel=1e-9)
     # both terms contribute: this is a point inside the interaction curve's span
-    frac_t = (ev[0][7] / eps_d) ** 2
+    frac_t = (ev[0][COL["strain"]] / eps_d) ** 2
     assert 0.0 < frac_t < 1.0
 
 
@@ -217,12 +214,12 @@ dump_modify d format float %.17g
 run 100
 """
     ev = events(lmp(script))
-    assert len(ev) == 1 and ev[0][4] == 2
+    assert len(ev) == 1 and ev[0][COL["mechanism"]] == 2
     ka = E * W * D / L
     expected = math.ceil(fpeel / (ka * 1e-3) - 1e-9)
-    assert ev[0][0] == expected
-    assert ev[0][11] == pytest.approx(ka * expected * 1e-3, rel=1e-9)
-    assert ev[0][11] >= fpeel and ka * (expected - 1) * 1e-3 < fpeel
+    assert ev[0][COL["step"]] == expected
+    assert ev[0][COL["measure"]] == pytest.approx(ka * expected * 1e-3, rel=1e-9)
+    assert ev[0][COL["measure"]] >= fpeel and ka * (expected - 1) * 1e-3 < fpeel
 
 
 def test_no_peeling_across_the_ring_tangent(lmp):
@@ -236,7 +233,7 @@ dump_modify d format float %.17g
 run 100
 """
     ev = events(lmp(script))
-    assert len(ev) == 1 and ev[0][4] == 1
+    assert len(ev) == 1 and ev[0][COL["mechanism"]] == 1
 
 
 @pytest.mark.parametrize("axis", [1, -1])
@@ -256,7 +253,7 @@ run 200
 write_dump pair beam final.beams atom1 atom2 V
 """
     res = lmp(script)
-    assert events(res) == [] and res.thermo()["f_br[2]"][-1] == 0
+    assert len(events(res)) == 0 and res.thermo()["f_br[2]"][-1] == 0
     V = float((res.cwd / "final.beams").read_text().splitlines()[-1].split()[2])
     assert abs(V) > 3.0 * p1 * area * threshold(1, 2) / EPS0
 

@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 
 import beamlib as bl
+from woodspec.lammps_io import read_dump
 
 E, W, DEPTH, L0 = 1000.0, 2.0, 1.0, 10.0
 
@@ -72,9 +73,7 @@ run 0
 
 
 def read_dump(path):
-    lines = path.read_text().splitlines()
-    i = lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS")))
-    a = np.array([[float(x) for x in l.split()] for l in lines[i + 1:]])
+    a = read_dump(path, last=True).data
     return a[np.argsort(a[:, 0])]
 
 

@@ -15,6 +15,8 @@ import numpy as np
 import pytest
 
 from conftest import LMP, MPI_ENV, MPIRUN, REPO
+from woodspec import events as E
+from woodspec.lammps_io import read_events
 
 TOOL_ARGS = "--length 0.6 --width 0.3 --notch-depth 0.075 --notch-width 0.03"
 
@@ -33,12 +35,7 @@ def run_case(root, np_, newton="on"):
                        stdin=subprocess.DEVNULL)
     assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
     ld = np.genfromtxt(case / "out" / "small_load_displacement.csv", delimiter=",", names=True)
-    ev = []
-    for line in (case / "out" / "cracks.final.dump").read_text().splitlines():
-        parts = line.split()
-        if len(parts) == 14 and not line.startswith("ITEM"):
-            ev.append([float(v) for v in parts])
-    return ld, np.array(ev)
+    return ld, read_events(case / "out" / "cracks.final.dump")
 
 
 @pytest.fixture(scope="module")
@@ -54,7 +51,7 @@ def runs(tmp_path_factory):
 
 
 def broken_before(ev, step):
-    return {(int(r[2]), int(r[3])) for r in ev if r[0] <= step}
+    return {(int(r[E.ATOM1]), int(r[E.ATOM2])) for r in ev if r[E.STEP] <= step}
 
 
 def test_peak_load_independent_of_ranks(runs):
@@ -79,7 +76,7 @@ def test_broken_set_up_to_peak_independent_of_ranks(runs):
 
 def test_thresholds_recorded_identically(runs):
     """The eps_d column of every beam broken on several decompositions agrees bit for bit."""
-    maps = [{(int(r[2]), int(r[3])): r[10] for r in ev} for _, ev in runs.values()]
+    maps = [{(int(r[E.ATOM1]), int(r[E.ATOM2])): r[E.COL["eps_d"]] for r in ev} for _, ev in runs.values()]
     common = set.intersection(*(set(m) for m in maps))
     assert len(common) > 10
     for k in common:
@@ -89,5 +86,5 @@ def test_thresholds_recorded_identically(runs):
 def test_each_broken_beam_recorded_once(runs):
     """With newton_bond off a beam is broken on both ranks but recorded by one."""
     for n, (_, ev) in runs.items():
-        pairs = [(int(r[2]), int(r[3])) for r in ev]
+        pairs = [(int(r[E.ATOM1]), int(r[E.ATOM2])) for r in ev]
         assert len(pairs) == len(set(pairs)), n

@@ -9,13 +9,14 @@ from conftest import REPO
 
 sys.path.insert(0, str(REPO / "examples" / "common"))
 import crack_metrics as CM  # noqa: E402
+from woodspec import events as E  # noqa: E402
 
 
 def cracks(points, steps, mech=1):
-    cr = np.zeros((len(points), 14))
-    cr[:, 0] = steps
-    cr[:, 4] = mech
-    cr[:, 5:7] = points
+    cr = np.zeros((len(points), len(E.EVENT_COLUMNS)))
+    cr[:, E.STEP] = steps
+    cr[:, E.MECH] = mech
+    cr[:, E.XY] = points
     return cr
 
 
@@ -60,16 +61,16 @@ def test_notch_crack_is_the_cluster_at_the_notch_not_the_largest():
     near = tip + np.outer(np.arange(10) * 25.0, [0.0, 1.0])          # radial if rings at 0 deg
     far = np.array([2200.0, 300.0]) + np.outer(np.arange(30) * 25.0, [1.0, 0.0])
     cr = cracks(np.vstack([near, far]), np.r_[np.arange(10) * 10 + 1000, np.arange(30) * 10])
-    nc = CM.notch_crack(cr[:, 5:7], tip)
+    nc = CM.notch_crack(cr[:, E.XY], tip)
     assert nc.sum() == 10 and nc[:10].all()
-    assert CM.main_crack(cr[:, 5:7]).sum() == 30
+    assert CM.main_crack(cr[:, E.XY]).sum() == 30
     assert CM.initiation_near(cr, tip, 300.0) == pytest.approx(0.0)
     ph = CM.growth_phases(cr, 0.0, crack=nc, nphase=3)
     assert [p["n"] for p in ph] == [4, 3, 3]
     assert all(p["radial"] == 1.0 for p in ph)
     # the notch breaks first: initiation share 1
-    cr[:10, 0] = np.arange(10)
-    cr[10:, 0] = 1000 + np.arange(30)
+    cr[:10, E.STEP] = np.arange(10)
+    cr[10:, E.STEP] = 1000 + np.arange(30)
     assert CM.initiation_near(cr, tip, 300.0, frac=0.25) == pytest.approx(1.0)
     # nothing within reach of the notch tip: an empty notch crack
-    assert CM.notch_crack(cr[10:, 5:7], tip).sum() == 0
+    assert CM.notch_crack(cr[10:, E.XY], tip).sum() == 0

@@ -11,6 +11,7 @@ from conftest import MPIRUN, REPO, run_lmp
 
 sys.path.insert(0, str(REPO / "bench"))
 import common as C  # noqa: E402
+from woodspec.lammps_io import read_dump  # noqa: E402
 
 COLS = "atom1 atom2 strain phi_i phi_j N"
 
@@ -23,38 +24,36 @@ def beam_files(out):
 def test_same_rows_as_bond_local(tmp_path, np, newton):
     if np > 1 and not MPIRUN:
         pytest.skip("no mpirun")
-    data, js = C.specimen("rt", "rt_dumpbeam", ["--length", "0.8", "--width", "0.4", "--notch-depth", "0.1"],
-                          workdir=tmp_path)
     outs = {}
     for style in ("beam", "local"):
-        out = tmp_path / f"out_{style}"
-        out.mkdir()
-        # pulled fast so that beams break within the run
-        deck = C.scene_deck(data, js, 3000, thermo=1000, dump_every=1000, outdir=out.name, beam_style=style,
-                            ghost="multi" if newton == "on" else "single")
-        deck = deck.replace("velocity right set 0.2", "velocity right set 20.0")
-        if style == "local":
-            # the bond types, row by row (negative: broken)
-            deck = deck.replace("\nrun 3000", f"\ncompute bt lattice property/local btype\n"
-                                f"dump bt all local 1000 {out.name}/types.*.dump c_bt\nrun 3000")
-        if newton == "off":    # newton_bond off must come before the box exists
-            deck = deck.replace("atom_style bpm/sphere", "newton on off\natom_style bpm/sphere")
-        assert deck.count("newton on off") == (newton == "off")
-        assert ("beam 1000" in deck) == (style == "beam")
-        run_lmp(deck, tmp_path, np=np)
-        outs[style] = out
+        d = tmp_path / style
+        d.mkdir()
+        data, js = C.specimen("rt", "rt_dumpbeam", ["--length", "0.8", "--width", "0.4", "--notch-depth", "0.1"],
+                              workdir=d)
+        # pulled fast so that beams break within the run; for dump local also the bond
+        # types, row by row (negative: broken)
+        extra = "compute bt lattice property/local btype\ndump bt all local 1000 out/types.*.dump c_bt" \
+            if style == "local" else ""
+        deck = C.scene_deck(data, js, 3000, thermo=1000, dump_every=1000, beam_style=style, extra_run=extra,
+                            ghost="multi" if newton == "on" else "single", newton_bond=newton,
+                            var=dict(vel=20.0, t_ramp=0.001), crack_dump=False, node_dump=False)
+        assert ("bond/local" in deck) == (style == "local")
+        run_lmp(deck, d, np=np)
+        outs[style] = d / "out"
     names = beam_files(outs["beam"])
     assert names == beam_files(outs["local"]) and len(names) == 4
     broken = 0
     for name in names:
         a = (outs["beam"] / name).read_text().splitlines()
         b = (outs["local"] / name).read_text().splitlines()
-        types = [int(float(t)) for t in (outs["local"] / name.replace("beams", "types")).read_text().splitlines()[9:]]
+        types = read_dump(outs["local"] / name.replace("beams", "types"), last=True).data[:, 0].astype(int).tolist()
         assert len(types) == len(b) - 9 > 0
-        assert a[8] == "ITEM: ENTRIES " + COLS and b[8].startswith("ITEM: ENTRIES c_bat[1]")
+        assert read_dump(outs["beam"] / name, last=True).columns == COLS.split()
+        assert read_dump(outs["local"] / name, last=True).columns[0] == "c_bat[1]"
         intact = [l for l, t in zip(b[9:], types) if t > 0]
         assert a[9:] == intact, name
-        assert a[:3] == b[:3] and a[4:8] == b[4:8] and int(a[3]) == len(intact)
+        # step, count and box alike (the label word of the count line may differ)
+        assert a[:2] == b[:2] and a[4:8] == b[4:8] and int(a[3]) == len(intact)
         # the broken beams bond/local lists have zero state
         assert all(l.split()[2:] == ["0"] * 4 for l, t in zip(b[9:], types) if t < 0)
         broken = max(broken, sum(1 for t in types if t < 0))

@@ -20,6 +20,8 @@ from conftest import LMP, REPO, copy_examples
 EX = REPO / "examples"
 sys.path.insert(0, str(EX / "common"))
 import crack_metrics  # noqa: E402
+from woodspec import events as E  # noqa: E402
+from woodspec.lammps_io import read_data, read_dump  # noqa: E402
 
 SMALL = "--length 0.8 --width 0.4 --notch-depth 0.1"
 TENSION = ["rt", "tr", "rt45"]
@@ -53,16 +55,8 @@ def _read_universe(data, dump=None):
 
 
 def _dump_column(path, name):
-    """One per-atom column of every snapshot of a dump custom file (plain parser)."""
-    lines = Path(path).read_text().splitlines()
-    snaps = []
-    for i, l in enumerate(lines):
-        if l.startswith("ITEM: ATOMS"):
-            cols = l.split()[2:]
-            n = int(lines[max(k for k in range(i) if lines[k].startswith("ITEM: NUMBER OF ATOMS")) + 1])
-            rows = np.array([r.split() for r in lines[i + 1:i + 1 + n]], dtype=float)
-            snaps.append((rows[:, cols.index("id")].astype(int), rows[:, cols.index(name)], cols))
-    return snaps
+    """(ids, column, column names) of every snapshot of a dump custom file."""
+    return [(snap.column("id").astype(int), snap.column(name), snap.columns) for snap in read_dump(path)]
 
 
 @pytest.fixture(scope="module")
@@ -154,20 +148,19 @@ def test_tension_files_mdanalysis(cfg, tension_runs):
     # consistent with the final counts of the CSV
     cr = crack_metrics.read_cracks(d / "out" / "cracks.final.dump")
     ld = np.genfromtxt(d / "out" / f"{spec}_load_displacement.csv", delimiter=",", names=True)
-    assert cr.shape[1] == 14
+    assert cr.shape[1] == len(E.EVENT_COLUMNS)
     assert len(cr) >= ld["ruptures"][-1] + ld["peels"][-1]
-    assert set(np.unique(cr[:, 4])) <= {1.0, 2.0}
+    assert set(np.unique(cr[:, E.MECH])) <= {E.RUPTURE, E.PEEL}
     # wall families of the broken walls: every broken wall counted once, by mechanism;
     # applied to all walls of the data file the families are the tool's h and l walls
     fam = crack_metrics.wall_families(cr, d / f"{spec}.data", meta["ring_tangent_angle_deg"])
-    assert fam["t_rupture"] + fam["r_rupture"] == int((cr[:, 4] == 1).sum())
-    assert fam["t_peel"] + fam["r_peel"] == int((cr[:, 4] == 2).sum())
-    lines = (d / f"{spec}.data").read_text().splitlines()
-    k = lines.index(next(l for l in lines if l.split()[:1] == ["Bonds"]))
-    allb = np.array([l.split() for l in lines[k + 2:k + 2 + meta["counts"]["bonds"]]], dtype=float)
+    assert fam["t_rupture"] + fam["r_rupture"] == int((cr[:, E.MECH] == E.RUPTURE).sum())
+    assert fam["t_peel"] + fam["r_peel"] == int((cr[:, E.MECH] == E.PEEL).sum())
+    allb = read_data(d / f"{spec}.data")["bonds"]
+    assert len(allb) == meta["counts"]["bonds"]
     walls = allb[(allb[:, 2] <= meta["counts"]["nodes"]) & (allb[:, 3] <= meta["counts"]["nodes"])]
-    fake = np.zeros((len(walls), 14))
-    fake[:, 2:4], fake[:, 4] = walls[:, 2:4], 1.0
+    fake = np.zeros((len(walls), len(E.EVENT_COLUMNS)))
+    fake[:, E.ATOMS], fake[:, E.MECH] = walls[:, 2:4], E.RUPTURE
     allf = crack_metrics.wall_families(fake, d / f"{spec}.data", meta["ring_tangent_angle_deg"])
     assert allf["t_rupture"] == meta["counts"]["walls_h"]
     assert allf["r_rupture"] == meta["counts"]["walls_l"]
@@ -179,7 +172,7 @@ def test_tension_files_mdanalysis(cfg, tension_runs):
     assert everything["thick_rupture"] == pytest.approx(thick["thick_walls"], rel=1e-12)
     tw = np.array(meta["bond_types"]["thickness_um"])[walls[:, 1].astype(int) - 1]
     only = fake[tw >= thick["thick_um"]].copy()
-    only[:, 4] = 2.0
+    only[:, E.MECH] = E.PEEL
     assert crack_metrics.thick_wall_shares(only, d / f"{spec}.data", meta)["thick_peel"] == 1.0
     _check_beam_dumps(d / "out", meta["counts"]["walls"], meta["counts"]["nodes"])
 
@@ -190,11 +183,10 @@ def _check_beam_dumps(out, walls, nodes):
     dumps = sorted(out.glob("beams.*.dump"), key=lambda p: int(p.name.split(".")[1]))
     assert len(dumps) >= 2 and dumps[0].name == "beams.0.dump"
     for dump in dumps:
-        lines = dump.read_text().splitlines()
-        k = lines.index(next(l for l in lines if l.startswith("ITEM: ENTRIES")))
-        assert lines[k].split()[2:] == ["atom1", "atom2", "strain", "phi_i", "phi_j", "N"]
-        rows = np.array([l.split() for l in lines[k + 1:]], dtype=float)
-        assert int(lines[3]) == len(rows)
+        snaps = read_dump(dump)
+        assert len(snaps) == 1
+        assert snaps[0].columns == ["atom1", "atom2", "strain", "phi_i", "phi_j", "N"]
+        rows = snaps[0].data
         ids = rows[:, :2].astype(int)
         assert ids.min() >= 1 and ids.max() <= nodes
         assert len(rows) <= walls
@@ -268,7 +260,7 @@ def test_nail_small(tmp_path):
     cr = crack_metrics.read_cracks(d / "out" / "cracks.final.dump")
     c = np.array(meta["nail"]["center_um"])
     # damage sits around the nail, not at the clamped rim
-    r = np.hypot(*(cr[:, 5:7] - c).T)
+    r = np.hypot(*(cr[:, E.XY] - c).T)
     assert np.median(r) < 200.0
     assert (d / "out" / "nail_cracks.png").is_file()
     _check_beam_dumps(d / "out", meta["counts"]["walls"], meta["counts"]["nodes"])

@@ -16,6 +16,8 @@ import re
 
 import pytest
 
+from woodspec.lammps_io import read_dump
+
 # --------------------------------------------------------------------------- systems
 
 PAIR_DATA = """harmonic pair
@@ -64,13 +66,10 @@ VERLET = "nve/bpm/sphere disc"
 
 def read_dump(path):
     """{id: [x, y, vx, vy, omegaz, theta]} from a write_dump of the columns in DUMP."""
-    lines = path.read_text().splitlines()
-    i = lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS")))
     out = {}
-    for line in lines[i + 1:]:
-        p = line.split()
-        v = [float(s) for s in p[1:]]
-        out[int(p[0])] = v[:5] + [2.0 * math.atan2(v[6], v[5])]
+    for row in read_dump(path, last=True).data.tolist():
+        v = row[1:]
+        out[int(row[0])] = v[:5] + [2.0 * math.atan2(v[6], v[5])]
     return out
 
 

@@ -44,13 +44,12 @@ def test_damp_keyword_equals_separate_fixes(tmp_path, kind, np):
         data, js = C.specimen("rt", "rt_s", SMALL, workdir=tmp_path)
     res = {}
     for fused in (False, True):
+        # pulled fast, strong drag: beams break within the run, the drag matters
         deck = C.scene_deck(data, js, 1500, thermo=250, dump_every=0, damp_in_gear=fused,
-                            extra_run="thermo_modify format float %.17g")
-        # pulled fast: beams break within the run
-        deck = deck.replace("velocity right set 0.2", "velocity right set 5.0")
+                            extra_run="thermo_modify format float %.17g",
+                            var=dict(vel=5.0, t_ramp=0.001, damp=50.0))
         deck += (f"write_dump all custom final_{int(fused)}.dump id x y z vx vy vz omegax omegay "
                  "omegaz fx fy fz tqx tqy tqz modify sort id format float %.17g\n")
-        assert ("damp 50.0 50.0 lattice enforce2d" in deck) == fused
         assert ("fix damp lattice viscous" in deck) != fused
         r = run_lmp(deck, tmp_path, np=np)
         res[fused] = (_thermo(r.text), _final(tmp_path / f"final_{int(fused)}.dump"))

@@ -8,42 +8,21 @@ import re
 import pytest
 
 from test_gear import DUMP, GEAR, VERLET, growth_per_step, read_dump, slope
+from woodspec.lammps_io import write_data
+from woodspec.lattice import HexLattice
 
 E_WALL, W_WALL, DEPTH, L_WALL = 1000.0, 1.0, 1.0, 10.0
 C_GEAR = 1.1065666703
 
 
-def honeycomb(nx, ny, L=L_WALL):
-    """Regular honeycomb patch of nx*ny cells (2 nodes per cell), walls of length L."""
-    s3 = math.sqrt(3.0)
-    idx, pos, bonds = {}, [], []
-    for j in range(ny):
-        for i in range(nx):
-            ox, oy = i * s3 * L + j * s3 * L / 2, 1.5 * L * j
-            for b, dy in enumerate((0.0, L)):
-                idx[(i, j, b)] = len(pos) + 1
-                pos.append((ox, oy + dy))
-    for (i, j, b), n in idx.items():
-        if b == 0:
-            bonds.append((n, idx[(i, j, 1)]))
-        else:
-            for k in ((i, j + 1, 0), (i - 1, j + 1, 0)):
-                if k in idx:
-                    bonds.append((n, idx[k]))
-    return pos, bonds
-
-
 def write_lattice(path, nx=3, ny=3, margin=40.0):
-    pos, bonds = honeycomb(nx, ny)
-    xs, ys = [p[0] for p in pos], [p[1] for p in pos]
-    lines = ["honeycomb for fix gear tests", "", f"{len(pos)} atoms", f"{len(bonds)} bonds",
-             "1 atom types", "1 bond types",
-             f"{min(xs) - margin} {max(xs) + margin} xlo xhi",
-             f"{min(ys) - margin} {max(ys) + margin} ylo yhi",
-             "-0.5 0.5 zlo zhi", "", "Atoms # bpm/sphere", ""]
-    lines += [f"{n} 1 1 2.0 1.0 {x!r} {y!r} 0" for n, (x, y) in enumerate(pos, 1)]
-    lines += ["", "Bonds", ""] + [f"{k} 1 {a} {b}" for k, (a, b) in enumerate(bonds, 1)]
-    path.write_text("\n".join(lines) + "\n")
+    """Regular honeycomb (walls of length L_WALL) of about nx x ny cells: nx x ceil(ny/2)
+    periods of the specimen tool's lattice, as a data file; returns the node count."""
+    lat = HexLattice(h=L_WALL, l=L_WALL, theta=math.radians(30.0))
+    pos, bonds, _ = lat.patch(0, nx, 0, (ny + 1) // 2)
+    box = (pos[:, 0].min() - margin, pos[:, 0].max() + margin, pos[:, 1].min() - margin, pos[:, 1].max() + margin)
+    with open(path, "w") as fh:
+        write_data(fh, "honeycomb for fix gear tests", box, pos, 2.0, 1.0, bonds=bonds)
     return len(pos)
 
 

@@ -38,10 +38,10 @@ def test_released_lists_do_not_change_the_dynamics(tmp_path, np):
     data, js = _spec(tmp_path)
     res = {}
     for variant, extra in (("released", ""), ("kept", "pair_style zero 0.5\npair_coeff * *")):
-        deck = C.scene_deck(data, js, 3000, thermo=500, dump_every=0, extra_pre=extra)
-        deck = deck.replace("velocity right set 0.2", "velocity right set 20.0")
+        # pulled fast: beams break within the run
+        deck = C.scene_deck(data, js, 3000, thermo=500, dump_every=0, var=dict(vel=20.0, t_ramp=0.001),
+                            extra_run=extra + "\ncompute q all property/atom quatw quatk")
         deck += f"write_dump all custom final_{variant}.dump id x y vx vy c_q[*] modify sort id format float %.17g\n"
-        deck = deck.replace("run 3000\n", "compute q all property/atom quatw quatk\nrun 3000\n")
         r = run_lmp(deck, tmp_path, np=np)
         res[variant] = r
     rel, kept = res["released"], res["kept"]
