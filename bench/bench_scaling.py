@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Cost of the full fracture scene against size: ns per node-step, exponent, memory per node.
 
-Scene (common.scene_deck): periodic block (tools/woodspec_cli.py block --periodic),
-bond_style timoshenko, fix gear with the drag and the 2d constraint in its own loop
-(`damp 50 50 lattice enforce2d`), fix beam/break checked every step, no pair style;
+Scene (common.scene_deck): the examples' deck examples/common/tension.lmp on a periodic
+block (tools/woodspec_cli.py block --periodic): bond_style timoshenko, fix gear with the
+drag and the 2d constraint in its own loop (`damp ${damp} ${damp} lattice enforce2d`),
+fix beam/break checked every step, no pair style;
 side by side (unless --no-separate) the former scene with fix viscous + viscous/sphere
 + enforce2d (identical results, three more passes over the atoms); the block *vibrates* from a small random
 velocity (velocity create 1 K: no beam breaks, the breaking check still runs on every

@@ -16,8 +16,8 @@ run round-robin, best of --repeat:
 (c) per-beam output: dump beam (the scene's) every 100 / every 10000 / no dump, and
     dump local of compute bond/local + property/local (same rows plus the broken beams)
     every 100 side by side.
-(d) passes over the atoms: the drag and the 2d constraint inside fix gear (`damp 50 50
-    lattice enforce2d`, the scene) against fix viscous + viscous/sphere + enforce2d
+(d) passes over the atoms: the drag and the 2d constraint inside fix gear (`damp ${damp}
+    ${damp} lattice enforce2d`, the scene: examples/common/tension.lmp) against fix viscous + viscous/sphere + enforce2d
     (identical results), on a block of --d-nodes (default 1e6: where every pass streams
     from memory) for --d-steps, waiting for free cores before each run; Loop and
     Modify ratios and the saving per node-step.
@@ -90,7 +90,7 @@ def part_a(a, v, res):
     C.log("(a) pair neighbor list")
     alt = C.alternate({"lattice_only": v("nopair"), "pair_zero": v("pairzero", pair_zero=True),
                        "pair_zero_30um_every10": v("pairzero30", pair_zero=30.0,
-                                                   extra_pre="neigh_modify every 10 delay 0 check no")},
+                                                   extra_run="neigh_modify every 10 delay 0 check no")},
                       a.repeat)
     lo, pz, pc = (alt[k]["best"] for k in ("lattice_only", "pair_zero", "pair_zero_30um_every10"))
     res["a_pair_list"] = dict(
