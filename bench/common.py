@@ -124,15 +124,16 @@ def ghost_cut(spec):
 
 # ----------------------------------------------------------------- decks
 def _hook(data, kind, lines):
-    """Write the include file of a scene variant beside the specimen (named by its text);
-    its path, or 'none' without lines."""
+    """Write the include file of a scene variant beside the specimen (the deck runs there),
+    named by its text: hook<kind><hash>.lmp; its name without .lmp, or 'none' without lines."""
     if not lines:
         return "none"
     text = "\n".join(lines) + "\n"
-    path = Path(data).resolve().parent / f"{Path(data).stem}.{kind}.{hashlib.sha1(text.encode()).hexdigest()[:10]}.lmp"
+    name = f"hook{kind}{hashlib.sha1(text.encode()).hexdigest()[:10]}"
+    path = Path(data).resolve().parent / f"{name}.lmp"
     if not path.exists():
         path.write_text(text)
-    return str(path)
+    return name
 
 
 def _dump_lines(steps, dump_every, node_dump, beam_dump, crack_dump, beam_style, dump_buffer_no, brk):
