@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import beamlib as bl
-from woodspec.lammps_io import read_dump
+from woodspec.lammps_io import read_dump as read_lammps_dump
 
 E, W, DEPTH, L0 = 1000.0, 2.0, 1.0, 10.0
 
@@ -73,7 +73,7 @@ run 0
 
 
 def read_dump(path):
-    a = read_dump(path, last=True).data
+    a = read_lammps_dump(path, last=True).data
     return a[np.argsort(a[:, 0])]
 
 

@@ -16,7 +16,7 @@ import re
 
 import pytest
 
-from woodspec.lammps_io import read_dump
+from woodspec.lammps_io import read_dump as read_lammps_dump
 
 # --------------------------------------------------------------------------- systems
 
@@ -67,7 +67,7 @@ VERLET = "nve/bpm/sphere disc"
 def read_dump(path):
     """{id: [x, y, vx, vy, omegaz, theta]} from a write_dump of the columns in DUMP."""
     out = {}
-    for row in read_dump(path, last=True).data.tolist():
+    for row in read_lammps_dump(path, last=True).data.tolist():
         v = row[1:]
         out[int(row[0])] = v[:5] + [2.0 * math.atan2(v[6], v[5])]
     return out
