@@ -57,8 +57,10 @@ def test_same_rows_as_bond_local(tmp_path, np, newton):
         # the broken beams bond/local lists have zero state
         assert all(l.split()[2:] == ["0"] * 4 for l, t in zip(b[9:], types) if t < 0)
         broken = max(broken, sum(1 for t in types if t < 0))
-    assert len(types) == js["counts"]["bonds"] - (js["loading_points"]["ties"]["left"]
-                                                 + js["loading_points"]["ties"]["right"])
+        # step 0: bond/local lists every lattice beam (later it leaves out a broken beam
+        # whose atoms flew apart beyond the ghost cutoff: no partner atom on the rank)
+        walls = js["counts"]["bonds"] - js["loading_points"]["ties"]["left"] - js["loading_points"]["ties"]["right"]
+        assert len(types) == walls if name == "beams.0.dump" else len(types) <= walls
     assert broken > 5, "no broken beam in the dumps: the test does not exercise them"
 
 
