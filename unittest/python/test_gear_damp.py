@@ -52,12 +52,12 @@ def test_damp_keyword_equals_separate_fixes(tmp_path, kind, np):
                  "omegaz fx fy fz tqx tqy tqz modify sort id format float %.17g\n")
         assert ("fix damp lattice viscous" in deck) != fused
         r = run_lmp(deck, tmp_path, np=np)
-        res[fused] = (_thermo(r.text), _final(tmp_path / f"final_{int(fused)}.dump"))
+        res[fused] = (_thermo(r.text), _final(tmp_path / f"final_{int(fused)}.dump"), r.thermo())
     assert len(res[True][0]) >= 6
     assert res[True][0] == res[False][0]
     assert res[True][1] == res[False][1]
     if kind == "notched":
-        nbroken = int(res[True][0][-1].split()[2])
+        nbroken = res[True][2]["f_brk[1]"][-1] + res[True][2]["f_brk[2]"][-1]
         assert nbroken > 0, "no beam broke: the fracture path is not exercised"
 
 

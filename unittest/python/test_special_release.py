@@ -38,8 +38,9 @@ def test_released_lists_do_not_change_the_dynamics(tmp_path, np):
     data, js = _spec(tmp_path)
     res = {}
     for variant, extra in (("released", ""), ("kept", "pair_style zero 0.5\npair_coeff * *")):
-        # pulled fast: beams break within the run
-        deck = C.scene_deck(data, js, 3000, thermo=500, dump_every=0, var=dict(vel=20.0, t_ramp=0.001),
+        # pulled fast: beams break within the run; ghost single: no run 0 (of ghost multi)
+        # before the pair style of the hook
+        deck = C.scene_deck(data, js, 3000, thermo=500, dump_every=0, var=dict(vel=20.0, t_ramp=0.001), ghost="single",
                             extra_run=extra + "\ncompute q all property/atom quatw quatk")
         deck += f"write_dump all custom final_{variant}.dump id x y vx vy c_q[*] modify sort id format float %.17g\n"
         r = run_lmp(deck, tmp_path, np=np)
