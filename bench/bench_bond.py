@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "unittest" / "python"))
+sys.path[:0] = [str(REPO / "unittest" / "python"), str(REPO / "tools")]   # beamlib uses woodspec
 import beamlib as bl   # noqa: E402
 
 L_WALL, H_WALL, THETA = 10.0, 15.0, 12.0
