@@ -54,6 +54,11 @@ def make_parser():
                    help="tangential cell extent h + 2 l sin(theta), um")
     g.add_argument("--h-over-l", type=float, default=1.5, help="h / l")
     g.add_argument("--theta", type=float, default=12.0, metavar="DEG", help="angle of the l walls, in (0, 90)")
+    g.add_argument("--cell-shape", choices=["regular", "graded"], default="regular",
+                   help="regular: one cell shape (the paper's simplification); graded: the radial cell "
+                        "size follows the ring (h and l sin(theta) of the cell above stay)")
+    g.add_argument("--radial-size", type=float, nargs=2, default=[40.0, 12.0], metavar=("EARLY", "LATE"),
+                   help="graded: radial cell size at ring start and end, um")
     g = ap.add_argument_group("annual rings (eq. 5: rho = rho_min (1 + 2 a x^b e^(c x)))")
     g.add_argument("--ring-width", type=float, default=1.0, metavar="MM", help="ring width d_jr, mm")
     g.add_argument("--ring-tilt", type=float, default=0.0, metavar="DEG",
@@ -91,7 +96,8 @@ def params_from_args(a):
                   ring_phase=a.ring_phase, rho_min=a.rho_min, ring_a=a.ring_a, ring_b=a.ring_b,
                   ring_c=a.ring_c, calibrate=tuple(a.calibrate) if a.calibrate else None,
                   rho_c=a.rho_c, ntypes=a.ntypes, Ec=a.Ec, Gc=a.Gc, depth_um=a.depth,
-                  lp_offset=a.lp_offset, mass_model=a.mass_model, max_nodes=a.max_nodes)
+                  lp_offset=a.lp_offset, mass_model=a.mass_model, max_nodes=a.max_nodes,
+                  cell_shape=a.cell_shape, radial_size_um=tuple(a.radial_size))
 
 
 def main(argv=None):

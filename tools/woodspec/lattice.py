@@ -182,3 +182,56 @@ def rotation(beta):
     """2x2 rotation matrix for angle beta (rad)."""
     cb, sb = math.cos(beta), math.sin(beta)
     return np.array([[cb, -sb], [sb, cb]])
+
+
+# ---- the same cell relations for arrays of cells (graded lattice) ---------------
+
+def hex_relative_density(h, l, theta, t):
+    """HexLattice.relative_density for arrays of cells (h, l, theta, t broadcast)."""
+    h, l, theta, t = np.broadcast_arrays(*(np.asarray(v, float) for v in (h, l, theta, t)))
+    s, c = np.sin(theta), np.cos(theta)
+    K = (2.0 - s) / (2.0 * c)
+    return (t * (h + 2.0 * l) - K * t * t) / (2.0 * l * c * (h + l * s))
+
+
+def hex_thickness(h, l, theta, rho_rel):
+    """HexLattice.thickness (exact inverse of hex_relative_density) for arrays of cells."""
+    h, l, theta, r = np.broadcast_arrays(*(np.asarray(v, float) for v in (h, l, theta, rho_rel)))
+    s, c = np.sin(theta), np.cos(theta)
+    K = (2.0 - s) / (2.0 * c)
+    P = h + 2.0 * l
+    q = r * 2.0 * l * c * (h + l * s)
+    disc = P * P - 4.0 * K * q
+    if np.any(disc < 0) or np.any(r < 0):
+        raise ValueError("relative density outside the range of the hexagonal cell")
+    return 2.0 * q / (P + np.sqrt(disc))
+
+
+def hex_rho_rel_valid_max(h, l, theta):
+    """HexLattice.rho_rel_valid_max for arrays of cells."""
+    s, c = np.sin(theta), np.cos(theta)
+    tmax = np.minimum(2.0 * l * c, h * c / (1.0 - s))
+    return hex_relative_density(h, l, theta, tmax)
+
+
+def offset_polygon_fraction(vertices, d):
+    """Exact solid area fraction of convex cells whose edges carry walls of their own
+    thickness: 1 - A_void / A_cell, the void being the cell (centre-line polygon,
+    vertices (c, n, 2) counter-clockwise) with edge i (vertex i -> i+1) moved inward by
+    d[:, i] = t_i / 2. The corner regions at the nodes are thus split along the centre
+    lines exactly (for equal t this is HexLattice.relative_density). Valid while no edge
+    of the void vanishes."""
+    V = np.asarray(vertices, float)
+    d = np.asarray(d, float)
+    E = np.roll(V, -1, axis=1) - V
+    Ln = np.hypot(E[..., 0], E[..., 1])
+    nrm = np.stack([-E[..., 1], E[..., 0]], axis=-1) / Ln[..., None]   # inward (ccw)
+    off = np.einsum("cni,cni->cn", nrm, V) + d                          # n_i . x = off_i
+    n0, o0 = np.roll(nrm, 1, axis=1), np.roll(off, 1, axis=1)           # edge i-1
+    det = n0[..., 0] * nrm[..., 1] - n0[..., 1] * nrm[..., 0]
+    x = (o0 * nrm[..., 1] - off * n0[..., 1]) / det
+    y = (n0[..., 0] * off - nrm[..., 0] * o0) / det
+
+    def area(px, py):
+        return 0.5 * np.sum(px * np.roll(py, -1, axis=1) - np.roll(px, -1, axis=1) * py, axis=1)
+    return 1.0 - area(x, y) / area(V[..., 0], V[..., 1])

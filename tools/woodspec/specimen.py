@@ -62,6 +62,12 @@ class Params:
     lp_offset: float = 0.1         # loading point distance outside the end face / width
     mass_model: str = "wall"       # wall: rho_c w L depth | cell: overlap-corrected
     max_nodes: int = 4_000_000
+    cell_shape: str = "regular"    # regular: one cell (the paper's simplification) | graded (graded.py)
+    radial_size_um: tuple = (40.0, 12.0)   # graded: radial cell size at ring start / end
+
+    @property
+    def graded(self):
+        return self.cell_shape == "graded"
 
     def resolved(self):
         """Copy with preset defaults filled in and all values checked."""
@@ -151,6 +157,11 @@ def _validate(p):
                 raise SpecimenError(f"notch width {w:g} mm is larger than the specimen length {p.length_mm:g} mm")
             if p.notch_shape == "round" and d < 0.5 * w:
                 raise SpecimenError(f"a round notch needs depth >= width/2 ({0.5 * w:g} mm), got {d:g} mm")
+    if p.cell_shape not in ("regular", "graded"):
+        raise SpecimenError(f"cell shape must be regular or graded, got '{p.cell_shape}'")
+    if p.graded:
+        from .graded import validate_graded
+        validate_graded(p)
     if p.periodic:
         if p.preset != "block":
             raise SpecimenError("--periodic is only available for the block preset")
@@ -163,7 +174,7 @@ def _validate(p):
     if lo <= 0:
         raise SpecimenError(f"ring function reaches a non-positive density ({lo:g} kg/m^3)")
     rmax = lat.rho_rel_valid_max * p.rho_c
-    if hi >= rmax:
+    if hi >= rmax and not p.graded:
         raise SpecimenError(f"ring function reaches {hi:.4g} kg/m^3, above the densest hexagonal cell "
                             f"({rmax:.4g} kg/m^3 for rho_c = {p.rho_c:g})")
     est = 2.0 * p.length_mm * p.width_mm * 1e6 / lat.cell_area
@@ -320,6 +331,8 @@ class Specimen:
     outline: Outline
     lp_ids: tuple = None       # 1-based atom ids (left, right) or None
     meta: dict = field(default_factory=dict)
+    wall_len: np.ndarray = None    # graded cell shape: length of every wall (um)
+    graded: object = None          # graded cell shape: the GradedLattice
 
     @property
     def n_atoms(self):
@@ -336,6 +349,8 @@ class Specimen:
 
     @property
     def wall_length(self):
+        if self.wall_len is not None:
+            return self.wall_len
         return np.where(self.wall_kind == WALL_H, self.lattice.h, self.lattice.l)
 
 
@@ -484,6 +499,24 @@ def _cut(patch):
 def _grade(p, lat, ring, patch, pos, walls):
     """Ring position of the wall midpoints (minimum image in periodic boxes), eq. 5 density,
     eq. 6 thickness and its quantisation into bond types."""
+    wx, ring_normal, ring_origin = _wall_ring_position(p, patch, pos, walls)
+    rho = ring.density(wx)
+    w = lat.thickness(rho / p.rho_c)
+    rlo, rhi = ring.extremes()
+    w_lo, w_hi = float(lat.thickness(rlo / p.rho_c)), float(lat.thickness(rhi / p.rho_c))
+    return _quantised_grading(p, wx, rho, w, (w_lo, w_hi), ring_normal, ring_origin)
+
+
+def _quantised_grading(p, wx, rho, w, w_range, ring_normal, ring_origin):
+    """The _Grading of walls with thicknesses w quantised into p.ntypes bins over w_range."""
+    k, type_w_walls, qbound = quantise(w, w_range[0], w_range[1], p.ntypes)
+    wq = type_w_walls[k]
+    qerr = float(np.max(np.abs(wq - w) / w)) if len(w) else 0.0
+    return _Grading(wx, rho, w, k, wq, type_w_walls, w_range, qbound, qerr, ring_normal, ring_origin)
+
+
+def _wall_ring_position(p, patch, pos, walls):
+    """Relative ring position of the wall midpoints, the ring growth direction and origin."""
     outline = patch.outline
     d = pos[walls[:, 1]] - pos[walls[:, 0]]
     if p.periodic:
@@ -495,15 +528,7 @@ def _grade(p, lat, ring, patch, pos, walls):
     # ring position for rt/tr/rt45), else the specimen centre
     ring_origin = outline.tip if outline.notch_depth > 0 else outline.center
     wx = ring_position(mid, ring_origin, ring_normal, patch.ring_width, p.ring_phase)
-    del mid, d
-    rho = ring.density(wx)
-    w = lat.thickness(rho / p.rho_c)
-    rlo, rhi = ring.extremes()
-    w_lo, w_hi = float(lat.thickness(rlo / p.rho_c)), float(lat.thickness(rhi / p.rho_c))
-    k, type_w_walls, qbound = quantise(w, w_lo, w_hi, p.ntypes)
-    wq = type_w_walls[k]
-    qerr = float(np.max(np.abs(wq - w) / w)) if len(walls) else 0.0
-    return _Grading(wx, rho, w, k, wq, type_w_walls, (w_lo, w_hi), qbound, qerr, ring_normal, ring_origin)
+    return wx, ring_normal, ring_origin
 
 
 def _lump_masses(p, lat, kind, wq, walls, n_nodes):
@@ -515,6 +540,11 @@ def _lump_masses(p, lat, kind, wq, walls, n_nodes):
         mw = rho_c * wq * Lw * p.depth_um
     else:
         mw = rho_c * lat.relative_density(wq) * Lw * lat.cell_area / lat.wall_length_per_cell * p.depth_um
+    return _lump(mw, Lw, walls, n_nodes)
+
+
+def _lump(mw, Lw, walls, n_nodes):
+    """Half of every wall's mass mw and rotational inertia (rod of length Lw) to each end."""
     half = 0.5 * mw
     Iw = half * (0.5 * Lw) ** 2 / 3.0
     mass = np.bincount(walls[:, 0], half, n_nodes) + np.bincount(walls[:, 1], half, n_nodes)
@@ -592,6 +622,9 @@ def _node_box(pos, cell):
 def build(params):
     """Build the specimen for ``params`` (a :class:`Params`; resolved here)."""
     p = params.resolved()
+    if p.graded:
+        from .graded_build import build_graded
+        return build_graded(p)
     lat = HexLattice.from_cell_size(p.cell_size_um, p.h_over_l, p.theta_deg)
     ring = RingFunction(p.rho_min, p.ring_a, p.ring_b, p.ring_c)
     cell = max(lat.cell_size_t, lat.a1)
@@ -723,6 +756,10 @@ def _outline_summary(spec, cell):
 
 def _params_dict(p):
     d = asdict(p)
+    if not p.graded:      # the regular lattice's sidecar stays as it was
+        del d["cell_shape"], d["radial_size_um"]
+    else:
+        d["radial_size_um"] = list(d["radial_size_um"])
     if d["calibrate"] is not None:
         d["calibrate"] = list(d["calibrate"])
     return d
