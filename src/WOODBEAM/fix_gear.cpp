@@ -8,8 +8,10 @@
 
    Per-atom state: v = atom->v, omega_z = atom->omega[i][2], and in gstate
    the acceleration, jerk and snap of x, y and theta, plus theta itself
-   (continuous, not wrapped). The quaternion is derived from theta after the
-   predictor (for the force computation) and after the corrector (for output).
+   (continuous, not wrapped). The quaternion follows theta after the predictor
+   (for the force computation) and after the corrector (for output), turned by
+   the increment of theta (planar_rotation.h), derived exactly every
+   QUAT_RESYNC_EVERY steps.
    Only owned atoms are touched: no ghost communication is needed beyond the
    atom style's own (comm_modify vel yes sends omega and quat to ghosts).
 ------------------------------------------------------------------------- */
@@ -58,13 +60,24 @@ static inline void drag_and_2d(double *v, double *f, double *omega, double *torq
   }
 }
 
+// the quaternion of theta after a step from th0: exact (cos, sin of theta/2), or the
+// previous one turned by theta - th0 (the increment theta got, its rounding included;
+// no libm call unless the increment is large)
+static inline void update_quat(double *q, double theta, double th0, bool exact)
+{
+  if (exact) WoodBeam::quat_from_theta(theta, q);
+  else
+    WoodBeam::quat_advance(q, theta - th0, theta);
+}
+
 static constexpr double RUNAWAY = 1.0;    // max |v| dt / radius and |omega| dt per step
 
 // the optional keywords, in the order of the doc; the parser switches on the index
 enum Keyword { KW_DISC, KW_SPHERE, KW_CHECK, KW_START, KW_OMEGA_MAX, KW_DAMP, KW_ENFORCE2D,
-               NKEYWORD };
-static constexpr const char *KEYWORDS[NKEYWORD] = {"disc",      "sphere", "check",    "start",
-                                                   "omega_max", "damp",   "enforce2d"};
+               KW_ROTATION, NKEYWORD };
+static constexpr const char *KEYWORDS[NKEYWORD] = {"disc",      "sphere", "check",
+                                                   "start",     "omega_max", "damp",
+                                                   "enforce2d", "rotation"};
 
 static int keyword_index(const char *word)
 {
@@ -88,7 +101,7 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gstate(nullptr), gflag(nullptr), inertia(0.5), check_every(100),
     start_mode(START_ZERO), omega_max_user(0.0), omega_max(0.0), dtcrit(0.0),
     omega_source("none"), ftm2v(1.0), damp_flag(0), gamma_t(0.0), gamma_r(0.0),
-    damp_group(nullptr), damp_groupbit(0), flag2d(0)
+    damp_group(nullptr), damp_groupbit(0), flag2d(0), rotation_exact(0)
 {
   if (domain->dimension != 2)
     error->all(FLERR, "Fix gear requires a 2d simulation (dimension 2), this one is {}d",
@@ -127,7 +140,9 @@ int FixGear::parse_keyword(int iarg, int narg, char **arg)
   const int key = keyword_index(arg[iarg]);
   // number of values after the keyword (damp: the two required ones)
   const int nval =
-      (key == KW_CHECK || key == KW_START || key == KW_OMEGA_MAX) ? 1 : (key == KW_DAMP ? 2 : 0);
+      (key == KW_CHECK || key == KW_START || key == KW_OMEGA_MAX || key == KW_ROTATION)
+      ? 1
+      : (key == KW_DAMP ? 2 : 0);
   if (iarg + 1 + nval > narg)
     utils::missing_cmd_args(FLERR, std::string("fix gear ") + arg[iarg], error);
   const char *val = (nval > 0) ? arg[iarg + 1] : nullptr;
@@ -156,6 +171,12 @@ int FixGear::parse_keyword(int iarg, int narg, char **arg)
       return parse_damp(iarg + 1, narg, arg);
     case KW_ENFORCE2D:
       flag2d = 1;
+      break;
+    case KW_ROTATION:
+      if (strcmp(val, "series") == 0) rotation_exact = 0;
+      else if (strcmp(val, "exact") == 0) rotation_exact = 1;
+      else
+        error->all(FLERR, "Fix gear rotation must be 'series' or 'exact', not '{}'", val);
       break;
     default:
       error->all(FLERR, "Unknown fix gear keyword '{}' (expected {})", arg[iarg], keyword_list());
@@ -306,6 +327,7 @@ void FixGear::init_atom(int i)
   s[AY] = f[1] * ftm2v / m;
   s[BX] = s[BY] = s[CX] = s[CY] = 0.0;
   s[TH] = WoodBeam::theta_from_quat(atom->quat[i]);
+  WoodBeam::quat_from_theta(s[TH], atom->quat[i]);    // unit, and the start of the series
   s[TA] = atom->torque[i][2] * ftm2v / (inertia * m * r * r);
   s[TB] = s[TC] = 0.0;
   gflag[i] = (start_mode == START_JERK) ? 1 : 2;
@@ -323,6 +345,7 @@ void FixGear::initial_integrate(int /*vflag*/)
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
   const Gear::Coeffs k = gk;
+  const int exact = rotation_exact;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -330,8 +353,9 @@ void FixGear::initial_integrate(int /*vflag*/)
     if (gflag[i] == 0) init_atom(i);
     Gear::predict(k, x[i][0], v[i][0], s[AX], s[BX], s[CX]);
     Gear::predict(k, x[i][1], v[i][1], s[AY], s[BY], s[CY]);
+    const double th0 = s[TH];
     Gear::predict(k, s[TH], omega[i][2], s[TA], s[TB], s[TC]);
-    WoodBeam::quat_from_theta(s[TH], quat[i]);
+    update_quat(quat[i], s[TH], th0, exact);
   }
 }
 
@@ -355,6 +379,10 @@ void FixGear::final_integrate()
   const int damp_bit = damp_groupbit;
   const int twod = flag2d;
   const double gt = gamma_t, gr = gamma_r;
+  // the quaternion from theta exactly every QUAT_RESYNC_EVERY steps (bounds the drift
+  // of the series), else turned by the step's increment of theta
+  const int exact =
+      rotation_exact || (update->ntimestep % WoodBeam::QUAT_RESYNC_EVERY == 0);
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -367,6 +395,7 @@ void FixGear::final_integrate()
     const double ax = f[i][0] * minv;
     const double ay = f[i][1] * minv;
     const double at = torque[i][2] * minv / (inertia * radius[i] * radius[i]);
+    const double th0 = s[TH];
     if (gflag[i] == 1) {
       Gear::start_jerk(k, ax, x[i][0], v[i][0], s[AX], s[BX]);
       Gear::start_jerk(k, ay, x[i][1], v[i][1], s[AY], s[BY]);
@@ -376,7 +405,7 @@ void FixGear::final_integrate()
     Gear::correct(k, ax, x[i][0], v[i][0], s[AX], s[BX], s[CX]);
     Gear::correct(k, ay, x[i][1], v[i][1], s[AY], s[BY], s[CY]);
     Gear::correct(k, at, s[TH], omega[i][2], s[TA], s[TB], s[TC]);
-    WoodBeam::quat_from_theta(s[TH], quat[i]);
+    update_quat(quat[i], s[TH], th0, exact);
   }
 
   // check every step at the start of a run and whenever dt is above the estimate:
@@ -512,7 +541,9 @@ void FixGear::sync_theta_with_quat()
     if (!(mask[i] & groupbit)) continue;
     if (gflag[i] == 0) continue;
     double *s = state(i);
+    if (WoodBeam::quat_matches(s[TH], quat[i])) continue;
     s[TH] = WoodBeam::follow_quat(s[TH], quat[i]);
+    WoodBeam::quat_from_theta(s[TH], quat[i]);
   }
 }
 
