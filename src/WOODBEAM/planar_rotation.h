@@ -35,26 +35,23 @@ inline double theta_from_quat(const double q[4])
 /* ---- the quaternion advanced by the small rotation of one step, no libm call ----
    fix gear turns q by the increment d of theta of each predictor and corrector:
    q <- q (cos d/2, 0, 0, sin d/2). For |d/2| <= SMALL_HALF_ANGLE the cosine and sine
-   are Taylor polynomials exact to round-off (first omitted terms h^10/10! and
-   h^11/11!: relative 2.7e-20 and 2.4e-21 at the bound), and the product is written
+   are Taylor polynomials exact to round-off (first omitted terms h^8/8! and h^7/7!:
+   relative 1.7e-19 and 7e-19 at the bound; short: the Horner chain is the cost
+   of the update), and the product is written
    as q + q (cos h - 1, sin h) so that only the last addition rounds at the size of q.
    Each turn adds ~1 ulp of phase and norm error (a random walk, measured in
    test_planar_rotation); fix gear re-derives q from theta exactly every
    QUAT_RESYNC_EVERY steps and whenever an increment is above the bound. */
 
-constexpr double SMALL_HALF_ANGLE = 0.05;
+constexpr double SMALL_HALF_ANGLE = 1.0 / 256.0;
 constexpr int QUAT_RESYNC_EVERY = 1000;
 
 // cos h - 1 and sin h for |h| <= SMALL_HALF_ANGLE (Horner form of the Taylor series)
 inline void small_angle_cm1_sin(double h, double &cm1, double &sn)
 {
   const double h2 = h * h;
-  cm1 = -h2 *
-      (1.0 / 2.0 -
-       h2 * (1.0 / 24.0 - h2 * (1.0 / 720.0 - h2 * (1.0 / 40320.0 - h2 * (1.0 / 3628800.0)))));
-  sn = h *
-      (1.0 -
-       h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0 - h2 * (1.0 / 5040.0 - h2 * (1.0 / 362880.0)))));
+  cm1 = -h2 * (1.0 / 2.0 - h2 * (1.0 / 24.0 - h2 * (1.0 / 720.0)));
+  sn = h * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0)));
 }
 
 // q turned further by dtheta about z; false (q untouched) if |dtheta/2| is above the

@@ -38,10 +38,10 @@ def test_series_and_exact_give_the_same_lattice_trajectory(lmp):
     assert max_err(shorter, e, 0) > 1e3 * TOL_REL * scale
 
 
-@pytest.mark.parametrize("omega", [3.0, 40.0])
+@pytest.mark.parametrize("omega", [0.5, 40.0])
 def test_free_spin_theta_and_quaternion(lmp, omega):
-    """A free node spinning at omega (dt 0.01): increments 0.03 rad use the series,
-    0.4 rad (above the bound 0.1) the exact resync; theta = omega t and the quaternion
+    """A free node spinning at omega (dt 0.01): increments 0.005 rad use the series,
+    0.4 rad (above the bound 2/256) the exact resync; theta = omega t and the quaternion
     is (cos, sin) of theta/2 to round-off, the same in both modes."""
     out = {}
     for rot in ("series", "exact"):
