@@ -3,6 +3,8 @@
 
    Used by bond_style timoshenko, fix beam/break, fix gear (stiffness bound)
    and by the C++ unit tests. See doc/bond_timoshenko.rst for the derivation.
+   The element below is implemented once, in beam_kernel() (beam_kernel.h):
+   beam_state() and the SIMD loop of beam_batch.cpp both call it.
 
    Kinematics (corotational): chord d = x_j - x_i, length l, reference length L,
    chord rotation psi relative to the reference chord e0, node rotations
@@ -23,6 +25,8 @@
 
 #ifndef WOODBEAM_BEAM_TIMOSHENKO_H
 #define WOODBEAM_BEAM_TIMOSHENKO_H
+
+#include "beam_kernel.h"
 
 #include <cmath>
 
@@ -77,24 +81,6 @@ struct BeamReference {
   double rjc, rjs;     // r of node j
 };
 
-// Deformation measures and local internal forces of one beam.
-struct BeamState {
-  double l;            // current length
-  double ex, ey;       // current unit chord e = d / l
-  double strain;       // (l - L) / L
-  double phi_i, phi_j; // end rotations relative to the chord
-  double N;            // axial force, tension > 0
-  double V;            // shear force (M_i + M_j) / l
-  double Mi, Mj;       // end moments dU/dphi
-  double energy;       // stored elastic energy U
-};
-
-// Global forces on the two nodes (F_i = -F_j) and torques.
-struct BeamForces {
-  double fix, fiy;     // force on node i
-  double ti, tj;       // z torques on nodes i and j
-};
-
 // exp(i theta) of a 2D rotation stored as the quaternion (cos t/2, 0, 0, sin t/2).
 inline void quat_to_cs(const double *q, double &c, double &s)
 {
@@ -104,65 +90,32 @@ inline void quat_to_cs(const double *q, double &c, double &s)
   if (n != 1.0) { c /= n; s /= n; }
 }
 
-// Odd series of atan: 2 atan(t) for |t| < 0.1 (|phi| < 0.199 rad), to t^15, exact to
-// round-off (truncation < 1e-17 relative), in Estrin form for a short dependency chain.
-// The coefficients 1/(2k+1) are constants (multiplications: no divisions in the loop).
-inline double two_atan_series(double t)
+// Kernel inputs of one beam from its stiffness and reference; node rotations
+// z = (c, s, |z|) (see BeamInput).
+inline BeamInput beam_input(const BeamStiffness &k, const BeamReference &ref, double dx, double dy,
+                            const double zi[3], const double zj[3])
 {
-  constexpr double c3 = 1.0 / 3.0, c5 = 1.0 / 5.0, c7 = 1.0 / 7.0, c9 = 1.0 / 9.0;
-  constexpr double c11 = 1.0 / 11.0, c13 = 1.0 / 13.0, c15 = 1.0 / 15.0;
-  const double x = t * t, x2 = x * x, x4 = x2 * x2;
-  const double p01 = 1.0 - x * c3, p23 = c5 - x * c7;
-  const double p45 = c9 - x * c11, p67 = c13 - x * c15;
-  return 2.0 * t * ((p01 + x2 * p23) + x4 * (p45 + x2 * p67));
+  return BeamInput{dx,      dy,      zi[0],   zi[1],   zi[2], zj[0], zj[1], zj[2],
+                   ref.ric, ref.ris, ref.rjc, ref.rjs, ref.L, k.ka,  k.kb,  k.kc};
 }
 
-// Angle of the unit complex number c + i s. Intact beams have small end
-// rotations: there phi = 2 atan(t), t = tan(phi/2) = s / (1 + c), by the series
-// above: ~4x cheaper than atan2 (unit test: equal to atan2 to 4e-16).
-inline double small_angle(double c, double s)
-{
-  if (c > 0.0) {
-    const double t = s / (1.0 + c);
-    if (std::fabs(t) < 0.1) return two_atan_series(t);
-  }
-  return std::atan2(s, c);
-}
-
-// Kinematics and local forces. dx, dy: x_j - x_i; (ci, si), (cj, sj): exp(i theta) of nodes.
+// Kinematics and loads of one beam, by beam_kernel_any() (the force loop's code).
+// dx, dy: x_j - x_i; (ci, si), (cj, sj): exp(i theta) of the nodes.
 inline BeamState beam_state(const BeamStiffness &k, const BeamReference &ref, double dx, double dy,
                             double ci, double si, double cj, double sj)
 {
-  BeamState b;
-  b.l = std::sqrt(dx * dx + dy * dy);
-  const double linv = 1.0 / b.l;
-  b.ex = dx * linv;
-  b.ey = dy * linv;
-  // exp(i (theta_i - theta_i0 - psi)) = z_i conj(z_i0) e0 conj(e) = (z_i r_i) conj(e)
-  const double wic = ci * ref.ric - si * ref.ris, wis = ci * ref.ris + si * ref.ric;
-  const double wjc = cj * ref.rjc - sj * ref.rjs, wjs = cj * ref.rjs + sj * ref.rjc;
-  b.phi_i = small_angle(wic * b.ex + wis * b.ey, wis * b.ex - wic * b.ey);
-  b.phi_j = small_angle(wjc * b.ex + wjs * b.ey, wjs * b.ex - wjc * b.ey);
-  const double u = b.l - ref.L;
-  b.strain = u / ref.L;
-  b.N = k.ka * u;
-  b.Mi = k.kb * b.phi_i + k.kc * b.phi_j;
-  b.Mj = k.kb * b.phi_j + k.kc * b.phi_i;
-  b.V = (b.Mi + b.Mj) * linv;
-  b.energy = 0.5 * (k.ka * u * u + k.kb * (b.phi_i * b.phi_i + b.phi_j * b.phi_j)) +
-      k.kc * b.phi_i * b.phi_j;
-  return b;
+  const double zi[3] = {ci, si, 1.0}, zj[3] = {cj, sj, 1.0};
+  return beam_kernel_any(beam_input(k, ref, dx, dy, zi, zj));
 }
 
-inline BeamForces beam_forces(const BeamState &b)
+// The same from the nodes' quaternions (any norm), read as the force loop reads them.
+inline BeamState beam_state_quat(const BeamStiffness &k, const BeamReference &ref, double dx,
+                                 double dy, const double *qi, const double *qj)
 {
-  // F_j = -N e + V n, n = (-ey, ex); F_i = -F_j
-  BeamForces f;
-  f.fix = b.N * b.ex + b.V * b.ey;
-  f.fiy = b.N * b.ey - b.V * b.ex;
-  f.ti = -b.Mi;
-  f.tj = -b.Mj;
-  return f;
+  double zi[3], zj[3];
+  node_rotation(qi, zi);
+  node_rotation(qj, zj);
+  return beam_kernel_any(beam_input(k, ref, dx, dy, zi, zj));
 }
 
 // Reference state from the stress-free geometry.

@@ -15,6 +15,8 @@
 #include "neighbor.h"
 #include "special_release.h"
 
+#include "beam_output.h"
+
 #include <cmath>
 #include <cstring>
 
@@ -28,11 +30,11 @@ static const char *const HISTORY_ID = "WOODBEAM_TIMOSHENKO_HISTORY";
 BondTimoshenko::BondTimoshenko(LAMMPS *_lmp) :
     Bond(_lmp), E(nullptr), G(nullptr), w(nullptr), depth(nullptr),
     fix_bond_history(nullptr), id_fix_history(nullptr), id_fix_dummy(nullptr), r0_max(0.0),
-    batch_stamp(-1)
+    batch_stamp(-1), check_pending(0)
 {
   partial_flag = 1;    // broken beams (type <= 0) are left out of the bond list
   writedata = 1;
-  single_extra = 7;
+  single_extra = NBEAM_OUTPUT;
   svector = new double[single_extra];
   comm_reverse = 2;    // Gershgorin rows of ghost atoms in omega_max_sq()
   // reserve the history fix's place at the front of the fix list, as BPM does,
@@ -69,6 +71,12 @@ void BondTimoshenko::allocate()
   memory->create(depth, np1, "bond:depth");
   memory->create(setflag, np1, "bond:setflag");
   for (int i = 1; i < np1; i++) setflag[i] = 0;
+  section.assign(np1, BeamSection{0.0, 0.0, 0.0});
+}
+
+void BondTimoshenko::set_section(int type)
+{
+  section[type] = beam_section(E[type], G[type], w[type], depth[type]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -136,6 +144,7 @@ void BondTimoshenko::coeff(int narg, char **arg)
     G[i] = G_one;
     w[i] = w_one;
     depth[i] = d_one;
+    set_section(i);
     setflag[i] = 1;
   }
 }
@@ -152,8 +161,6 @@ void BondTimoshenko::init_style()
   if (!fix_bond_history) error->all(FLERR, "Bond style timoshenko: the system has no bonds");
   fix_bond_history->setflag = setflag;
   batch_stamp = -1;    // coefficients may have changed; Neighbor::init() resets ncalls
-  section.resize(atom->nbondtypes + 1);
-  for (int i = 1; i <= atom->nbondtypes; i++) section[i] = beam_section(E[i], G[i], w[i], depth[i]);
   woodbeam_special_lists(lmp, "Bond style timoshenko");
 }
 
@@ -191,10 +198,14 @@ void BondTimoshenko::store_data()
   fix_bond_history->post_neighbor();
 }
 
+BeamReference BondTimoshenko::decode_reference(const double *h)
+{
+  return BeamReference{std::fabs(h[H_L]), h[H_RIC], h[H_RIS], h[H_RJC], h[H_RJS]};
+}
+
 BeamReference BondTimoshenko::reference(int n) const
 {
-  const double *h = fix_bond_history->bondstore[n];
-  return BeamReference{std::fabs(h[H_L]), h[H_RIC], h[H_RIS], h[H_RJC], h[H_RJS]};
+  return decode_reference(fix_bond_history->bondstore[n]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -218,20 +229,17 @@ void BondTimoshenko::compute(int eflag, int vflag)
   const int newton_bond = force->newton_bond;
   const int nb = batch.size();
 
-  const BreakCheck chk = check;
-  if (chk.active) {
-    cand.clear();
-    cand_i1.clear();
-    cand_state.clear();
-  }
+  // a request of fix beam/break holds for this compute() only
+  const BreakCheckRequest *chk = check_pending ? &check_request : nullptr;
+  check_pending = 0;
+  if (chk) candidates.clear();
   double **x = atom->x;
   const double *xf = nb ? x[0] : nullptr, *qf = nb ? atom->quat[0] : nullptr;
   double *fl = nb ? f[0] : nullptr, *tq = nb ? torque[0] : nullptr;
   // chunks of CHUNK beams: their loads stay in L1 cache until added to the atoms
   for (int first = 0; first < nb; first += CHUNK) {
     const int last = MIN(nb, first + CHUNK), m = last - first;
-    beam_batch_forces(batch, first, last, xf, qf, eflag_either != 0, chk.active ? &chk.criteria : nullptr,
-                      bout);
+    beam_batch_forces(batch, first, last, xf, qf, eflag_either != 0, chk, bout);
     const int *I = batch.i.data() + first, *J = batch.j.data() + first;
     const double *fx = bout.fx.data(), *fy = bout.fy.data();
     const double *ti = bout.ti.data(), *tj = bout.tj.data();
@@ -268,32 +276,26 @@ void BondTimoshenko::compute(int eflag, int vflag)
                      x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0);
       }
     }
-    if (chk.active && !bout.hits.empty()) collect_candidates();
+    if (!bout.hits.empty()) collect_candidates();
   }
 }
 
 /* ----------------------------------------------------------------------
-   the few beams of the last chunk that reach a criterion, with their full
-   state for fix beam/break
+   fix beam/break: check the criteria in the next compute() (beam_break_check.h)
 ------------------------------------------------------------------------- */
 
+void BondTimoshenko::request_break_check(const BreakCheckRequest &req)
+{
+  check_request = req;
+  check_pending = 1;
+}
+
+// the intact beams among the last chunk's hits: the loop's decision and state
 void BondTimoshenko::collect_candidates()
 {
   int **bondlist = neighbor->bondlist;
-  double **x = atom->x;
-  double **quat = atom->quat;
-  for (const int n : bout.hits) {
-    const int type = bondlist[n][2];
-    if (type <= 0) continue;
-    const int i = batch.i[n], j = batch.j[n];
-    double ci, si, cj, sj;
-    quat_to_cs(quat[i], ci, si);
-    quat_to_cs(quat[j], cj, sj);
-    cand.push_back(n);
-    cand_i1.push_back(i);
-    cand_state.push_back(beam_state(beam_stiffness(section[type], batch.L[n]), reference(n),
-                                    x[j][0] - x[i][0], x[j][1] - x[i][1], ci, si, cj, sj));
-  }
+  for (const BreakCandidate &h : bout.hits)
+    if (bondlist[h.bond][2] > 0) candidates.push_back(h);
 }
 
 /* ----------------------------------------------------------------------
@@ -342,34 +344,22 @@ void BondTimoshenko::break_bond(int n)
   if (n < batch.size()) batch.zero_stiffness(n);
   double *hist = fix_bond_history->bondstore[n];
   hist[H_L] = -std::fabs(hist[H_L]);
-  const int nlocal = atom->nlocal;
-  tagint *tag = atom->tag;
   const int ends[2][2] = {{i1, i2}, {i2, i1}};
   for (const auto &e : ends) {
-    const int i = e[0], j = e[1];
-    if (i >= nlocal) continue;
-    for (int m = 0; m < atom->num_bond[i]; m++)
-      if (atom->bond_atom[i][m] == tag[j] && atom->bond_type[i][m] > 0) {
-        atom->bond_type[i][m] = -atom->bond_type[i][m];
-        fix_bond_history->update_atom_value(i, m, H_L, -std::fabs(fix_bond_history->get_atom_value(i, m, H_L)));
-        break;
-      }
+    const int i = e[0], m = intact_slot(i, e[1]);
+    if (m < 0) continue;
+    atom->bond_type[i][m] = -atom->bond_type[i][m];
+    fix_bond_history->update_atom_value(i, m, H_L, -std::fabs(fix_bond_history->get_atom_value(i, m, H_L)));
   }
 }
 
 /* ---------------------------------------------------------------------- */
 
-int BondTimoshenko::find_history(int i, int j, int &m)
+int BondTimoshenko::intact_slot(int a, int b) const
 {
-  // returns the local atom whose bond list holds the beam i-j, and its slot m
-  tagint *tag = atom->tag;
-  const int cand[2][2] = {{i, j}, {j, i}};
-  for (const auto &c : cand) {
-    const int a = c[0], b = c[1];
-    if (a < 0 || a >= atom->nlocal) continue;
-    for (m = 0; m < atom->num_bond[a]; m++)
-      if (atom->bond_atom[a][m] == tag[b] && atom->bond_type[a][m] > 0) return a;
-  }
+  if (a < 0 || a >= atom->nlocal) return -1;
+  for (int m = 0; m < atom->num_bond[a]; m++)
+    if (atom->bond_atom[a][m] == atom->tag[b] && atom->bond_type[a][m] > 0) return m;
   return -1;
 }
 
@@ -378,32 +368,33 @@ double BondTimoshenko::single(int type, double /*rsq*/, int i, int j, double &ff
   fforce = 0.0;
   for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
   if (type <= 0) return 0.0;
-  int m;
-  const int owner = find_history(i, j, m);
-  if (owner < 0) return 0.0;
+  // the history is kept by the atom that holds the beam in its bond list
+  int owner = i, m = intact_slot(i, j);
+  if (m < 0) {
+    owner = j;
+    m = intact_slot(j, i);
+  }
+  if (m < 0) return 0.0;
   if (atom->tag[j] < atom->tag[i]) std::swap(i, j);
   double h[NHISTORY];
   for (int k = 0; k < NHISTORY; k++) h[k] = fix_bond_history->get_atom_value(owner, m, k);
   if (h[H_L] <= 0.0) return 0.0;    // reference not stored yet (before the first run), or broken
-  const BeamReference ref{h[H_L], h[H_RIC], h[H_RIS], h[H_RJC], h[H_RJS]};
-  const BeamStiffness k = beam_stiffness(E[type], G[type], w[type], depth[type], ref.L);
+  const BeamReference ref = decode_reference(h);
   double **x = atom->x;
   double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = 0.0;
   domain->minimum_image(dx, dy, dz);
-  double ci, si, cj, sj;
-  quat_to_cs(atom->quat[i], ci, si);
-  quat_to_cs(atom->quat[j], cj, sj);
-  const BeamState b = beam_state(k, ref, dx, dy, ci, si, cj, sj);
+  const BeamState b =
+      beam_state_quat(beam_stiffness(section[type], ref.L), ref, dx, dy, atom->quat[i], atom->quat[j]);
   // compute bond/local 'force' is fforce*r = -N: negative in tension, the LAMMPS
-  // convention of bond_style harmonic; b4 = N is the axial force with tension > 0
+  // convention of bond_style harmonic; N is the axial force with tension > 0
   fforce = -b.N / b.l;
-  svector[0] = b.strain;
-  svector[1] = b.phi_i;
-  svector[2] = b.phi_j;
-  svector[3] = b.N;
-  svector[4] = b.V;
-  svector[5] = b.Mi;
-  svector[6] = b.Mj;
+  svector[OUT_STRAIN] = b.strain;
+  svector[OUT_PHI_I] = b.phi_i;
+  svector[OUT_PHI_J] = b.phi_j;
+  svector[OUT_N] = b.N;
+  svector[OUT_V] = b.V;
+  svector[OUT_MI] = b.Mi;
+  svector[OUT_MJ] = b.Mj;
   return b.energy;
 }
 
@@ -459,7 +450,7 @@ double BondTimoshenko::omega_max_sq(double inertia_factor)
     const int i = bondlist[n][0], j = bondlist[n][1];
     double L = stored ? std::fabs(bondstore[n][H_L]) : 0.0;
     if (L <= 0.0) L = sqrt(pow(x[i][0] - x[j][0], 2) + pow(x[i][1] - x[j][1], 2));
-    const BeamStiffness k = stiffness(type, L);
+    const BeamStiffness k = beam_stiffness(section[type], L);
     const double Ii = inertia_factor * rmass[i] * radius[i] * radius[i];
     const double Ij = inertia_factor * rmass[j] * radius[j] * radius[j];
     double r[6];
@@ -526,7 +517,10 @@ void BondTimoshenko::read_restart(FILE *fp)
   MPI_Bcast(&G[1], nt, MPI_DOUBLE, 0, world);
   MPI_Bcast(&w[1], nt, MPI_DOUBLE, 0, world);
   MPI_Bcast(&depth[1], nt, MPI_DOUBLE, 0, world);
-  for (int i = 1; i <= nt; i++) setflag[i] = 1;
+  for (int i = 1; i <= nt; i++) {
+    set_section(i);
+    setflag[i] = 1;
+  }
 }
 
 void BondTimoshenko::write_data(FILE *fp)
@@ -550,7 +544,7 @@ void *BondTimoshenko::extract(const char *str, int &dim)
 double BondTimoshenko::memory_usage()
 {
   double bytes = Bond::memory_usage();
-  bytes += (double) cand_state.capacity() * sizeof(BeamState) + 2.0 * cand.capacity() * sizeof(int);
+  bytes += (double) candidates.capacity() * sizeof(BreakCandidate);
   bytes += (double) batch.i.capacity() * (2 * sizeof(int) + 8 * sizeof(double));
   bytes += (double) bout.fx.capacity() * 5 * sizeof(double) + bout.energy.capacity() * sizeof(double);
   return bytes;

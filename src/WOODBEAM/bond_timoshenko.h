@@ -14,8 +14,6 @@ BondStyle(timoshenko,BondTimoshenko);
 #define LMP_BOND_TIMOSHENKO_H
 
 #include "beam_batch.h"
-#include "beam_break.h"
-#include "beam_timoshenko.h"
 #include "bond.h"
 
 #include <vector>
@@ -44,25 +42,13 @@ class BondTimoshenko : public Bond {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
-  // --- interface for fix beam/break ---
-  // On steps when breaking is due the fix sets check.active and per-bondlist
-  // thresholds; compute() then evaluates the criteria of beam_break.h in its
-  // own loop (no second pass over the beams) and keeps only the beams that
-  // reach them: their bondlist index, lower-tag atom and kinematics.
-  struct BreakCheck {
-    int active = 0;
-    WoodBeam::BeamBatchCheck criteria;    // thresholds per bondlist entry, ring tangent
-  } check;
-  std::vector<int> cand, cand_i1;
-  std::vector<WoodBeam::BeamState> cand_state;
+  // --- interface for fix beam/break (the structs and the protocol: beam_break_check.h) ---
+  // evaluate the breaking criteria in the next compute() (that one only)
+  void request_break_check(const WoodBeam::BreakCheckRequest &req);
+  // the intact beams that met a criterion in the last compute() asked to check
+  const std::vector<WoodBeam::BreakCandidate> &break_candidates() const { return candidates; }
   // turn bond n of the neighbor bondlist off for good (bond type -> negative)
   void break_bond(int n);
-  // reference geometry and stiffness of bondlist entry n
-  WoodBeam::BeamReference reference(int n) const;
-  WoodBeam::BeamStiffness stiffness(int type, double L) const
-  {
-    return WoodBeam::beam_stiffness(E[type], G[type], w[type], depth[type], L);
-  }
   // global Gershgorin bound of omega_max^2 (needs rmass, radius; I = factor m r^2)
   double omega_max_sq(double inertia_factor);
   int pack_reverse_comm(int, int, double *) override;
@@ -73,19 +59,27 @@ class BondTimoshenko : public Bond {
   class FixBondHistory *fix_bond_history;
   char *id_fix_history, *id_fix_dummy;
   double r0_max;
-  std::vector<WoodBeam::BeamSection> section;    // per bond type, set in init_style()
+  std::vector<WoodBeam::BeamSection> section;    // per bond type, set with the coefficients
   WoodBeam::BeamBatch batch;       // the bondlist as arrays, rebuilt with it (build_batch)
   WoodBeam::BeamBatchOut bout;     // per-beam loads of the current step
   bigint batch_stamp;              // neighbor->ncalls of the batch's bondlist
   std::vector<double> gersh_rows;    // omega_max_sq(): 2 row sums per atom (incl. ghosts)
+  int check_pending;                         // 1: the next compute() checks breaking
+  WoodBeam::BreakCheckRequest check_request;
+  std::vector<WoodBeam::BreakCandidate> candidates;
 
   void allocate();
+  void set_section(int type);    // section[type] from E, G, w, depth
   void store_data();
   void build_batch();
   void collect_candidates();
   static constexpr int CHUNK = 256;    // beams per call of the SIMD loop
   void check_atom_style();
-  int find_history(int i, int j, int &m);
+  // reference geometry of a beam from its history values (any sign of H_L), of bondlist entry n
+  static WoodBeam::BeamReference decode_reference(const double *h);
+  WoodBeam::BeamReference reference(int n) const;
+  // slot of atom a's bond list that holds the intact beam a-b (a local), or -1
+  int intact_slot(int a, int b) const;
 };
 
 }    // namespace LAMMPS_NS

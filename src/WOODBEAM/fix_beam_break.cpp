@@ -5,13 +5,11 @@
 #include "fix_beam_break.h"
 
 #include "atom.h"
-#include "beam_break.h"
 #include "bond_timoshenko.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
-#include "math_const.h"
 #include "memory.h"
 #include "neighbor.h"
 #include "update.h"
@@ -26,11 +24,12 @@ using namespace WoodBeam;
 /* ---------------------------------------------------------------------- */
 
 FixBeamBreak::FixBeamBreak(LAMMPS *_lmp, int narg, char **arg) :
-    Fix(_lmp, narg, arg), m_weibull(0.0), eps0(0.0), p2(1.0), seed(0), peel_flag(0), p1(0.0),
-    peel_area(0.0), ring_angle(0.0), tx(1.0), ty(0.0), crush(0), bond(nullptr), nrupture(0.0), npeel(0.0),
-    energy_released(0.0), thresh_stamp(-1), due(0), damage(nullptr), count(nullptr), maxcount(0)
+    Fix(_lmp, narg, arg), m_weibull(0.0), eps0(0.0), seed(0), bond(nullptr), nrupture(0.0),
+    npeel(0.0), energy_released(0.0), thresh_stamp(-1), due(0), damage(nullptr), count(nullptr),
+    maxcount(0)
 {
-  int have_weibull = 0;
+  int have_weibull = 0, peel = 0, crush = 0;
+  double p2 = 1.0, p1 = 0.0, peel_area = 0.0, ring_angle = 0.0;
   int iarg = 3;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "weibull") == 0) {
@@ -58,9 +57,7 @@ FixBeamBreak::FixBeamBreak(LAMMPS *_lmp, int narg, char **arg) :
       if (!(p1 > 0.0)) error->all(FLERR, "Fix beam/break: peel stress p1 must be > 0, got {}", p1);
       if (!(peel_area > 0.0))
         error->all(FLERR, "Fix beam/break: peel area must be > 0, got {}", peel_area);
-      tx = cos(ring_angle * MathConst::MY_PI / 180.0);
-      ty = sin(ring_angle * MathConst::MY_PI / 180.0);
-      peel_flag = 1;
+      peel = 1;
       iarg += 4;
     } else if (strcmp(arg[iarg], "crush") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix beam/break crush", error);
@@ -77,6 +74,7 @@ FixBeamBreak::FixBeamBreak(LAMMPS *_lmp, int narg, char **arg) :
   }
   if (!have_weibull)
     error->all(FLERR, "Fix beam/break requires the keyword 'weibull m eps0 seed'");
+  params = break_params(p2, eps0, peel != 0, p1, peel_area, ring_angle, crush != 0);
 
   vector_flag = 1;
   size_vector = 4;
@@ -143,15 +141,10 @@ void FixBeamBreak::pre_force(int /*vflag*/)
 {
   // the bond style evaluates the criteria in its force loop, on due steps only
   due = (update->ntimestep % nevery == 0) ? 1 : 0;
-  if (!due) {
-    bond->check.active = 0;
-    return;
-  }
+  if (!due) return;
   if (thresh_stamp != neighbor->lastcall || (int) inv_eps.size() != neighbor->nbondlist)
     build_thresholds();
-  bond->check.active = 1;
-  bond->check.criteria =
-      BeamBatchCheck{inv_eps.data(), 1.0 / p2, peel_flag, p1 * peel_area / eps0, tx, ty, crush};
+  bond->request_break_check(BreakCheckRequest{params, inv_eps.data()});
 }
 
 void FixBeamBreak::build_thresholds()
@@ -161,8 +154,8 @@ void FixBeamBreak::build_thresholds()
   tagint *tag = atom->tag;
   int *mask = atom->mask;
   inv_eps.resize(nbondlist);
-  // one number per beam: 1/eps_d (0: outside the group, never breaks); the bending
-  // and peel thresholds are 1/(p2 eps_d) and p1 A eps_d/eps0 (see BeamBatchCheck)
+  // one number per beam: 1/eps_d (0: outside the group, never breaks); break_mechanism()
+  // derives the bending and peel thresholds from it
   for (int n = 0; n < nbondlist; n++) {
     const int i = bondlist[n][0], j = bondlist[n][1];
     inv_eps[n] = ((mask[i] & groupbit) && (mask[j] & groupbit)) ? 1.0 / threshold(tag[i], tag[j]) : 0.0;
@@ -173,44 +166,28 @@ void FixBeamBreak::build_thresholds()
 void FixBeamBreak::post_force(int /*vflag*/)
 {
   if (!due) return;
-  bond->check.active = 0;
-
-  int **bondlist = neighbor->bondlist;
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
   tagint *tag = atom->tag;
   double **x = atom->x;
   double local[3] = {0.0, 0.0, 0.0};    // ruptures, peels, energy (counted once per beam)
-  const int ncand = (int) bond->cand.size();
-
-  for (int k = 0; k < ncand; k++) {
-    const int n = bond->cand[k];
-    if (bondlist[n][2] <= 0) continue;
-    const int i1 = bond->cand_i1[k];
-    const int i2 = (bondlist[n][0] == i1) ? bondlist[n][1] : bondlist[n][0];
-    const BeamState &b = bond->cand_state[k];
-    int mech = PEEL;
-    // the bending threshold as the force loop forms it (inv_eps * (1/p2)): same decision
-    const BeamBatchCheck &c = bond->check.criteria;
-    double measure =
-        rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_eps[n] * c.inv_p2, c.crush != 0);
-    if (measure >= 1.0) {
-      mech = RUPTURE;
-    } else {
-      measure = peel_measure(b.N, b.ex, b.ey, tx, ty);
-    }
+  // the beams the force loop found breaking, with its decision of the mechanism
+  const std::vector<BreakCandidate> &cand = bond->break_candidates();
+  const int ncand = (int) cand.size();
+  for (const BreakCandidate &c : cand) {
+    const int i1 = c.i1, i2 = c.i2;
     // with newton_bond off a beam between two ranks is broken by both: record it once
     if (newton_bond || i1 < nlocal) {
-      local[mech - 1] += 1.0;
-      local[2] += b.energy;
+      local[c.mechanism == BREAK_RUPTURE ? 0 : 1] += 1.0;
+      local[2] += c.energy;
       const double rec[NCOLS] = {(double) update->ntimestep,
                                  update->atime + (update->ntimestep - update->atimestep) * update->dt,
-                                 (double) tag[i1], (double) tag[i2], (double) mech,
+                                 (double) tag[i1], (double) tag[i2], (double) c.mechanism,
                                  0.5 * (x[i1][0] + x[i2][0]), 0.5 * (x[i1][1] + x[i2][1]),
-                                 b.strain, b.phi_i, b.phi_j, threshold(tag[i1], tag[i2]), measure, b.N, b.energy};
+                                 c.strain, c.phi_i, c.phi_j, threshold(tag[i1], tag[i2]), c.measure, c.N, c.energy};
       events.insert(events.end(), rec, rec + NCOLS);
     }
-    bond->break_bond(n);
+    bond->break_bond(c.bond);
   }
 
   double all[3];

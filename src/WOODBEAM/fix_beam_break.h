@@ -1,7 +1,8 @@
 /* -*- c++ -*- ----------------------------------------------------------
    WOODBEAM package: fix beam/break
    Quenched Weibull cell-wall rupture (tension + bending) and tangential
-   peeling of bond_style timoshenko beams. Criteria in beam_break.h.
+   peeling of bond_style timoshenko beams. Criteria in beam_break.h; the
+   exchange with the bond style (request, candidates) in beam_break_check.h.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -13,7 +14,7 @@ FixStyle(beam/break,FixBeamBreak);
 #ifndef LMP_FIX_BEAM_BREAK_H
 #define LMP_FIX_BEAM_BREAK_H
 
-#include "beam_break.h"
+#include "beam_break_check.h"
 #include "fix.h"
 
 #include <vector>
@@ -22,7 +23,6 @@ namespace LAMMPS_NS {
 
 class FixBeamBreak : public Fix {
  public:
-  enum { RUPTURE = 1, PEEL = 2 };
   enum { NCOLS = 14 };    // columns of the per-event local array
 
   FixBeamBreak(class LAMMPS *, int, char **);
@@ -45,17 +45,16 @@ class FixBeamBreak : public Fix {
   double memory_usage() override;
 
  protected:
-  double m_weibull, eps0, p2;
+  double m_weibull, eps0;
   int seed;
-  int peel_flag;
-  double p1, peel_area, ring_angle, tx, ty;
-  int crush;    // 1: bending also ruptures walls under axial compression
+  WoodBeam::BreakParams params;    // p2, peeling, crush (break_params())
   class BondTimoshenko *bond;
 
   // cumulative counts (global, identical on all ranks) and released energy
   double nrupture, npeel, energy_released;
   // thresholds of the current bond list, rebuilt after each reneighboring:
-  // 1/eps_d per bondlist entry (0: beam outside the group, never breaks)
+  // 1/eps_d per bondlist entry (0: beam outside the group, never breaks), as the
+  // bond style's force loop reads them (BreakCheckRequest)
   std::vector<double> inv_eps;
   // the quenched threshold eps_d of the beam between atoms with IDs a and b
   double threshold(tagint a, tagint b) const
@@ -70,7 +69,6 @@ class FixBeamBreak : public Fix {
   double **count;       // scratch: [broken, total] per atom for the reverse comm
   int maxcount;
 
-  void due_check();
   void build_thresholds();
   void update_damage();
   void refresh_local();

@@ -1,15 +1,16 @@
 // Unit tests of the SIMD beam loop (src/WOODBEAM/beam_batch.{h,cpp}) against the
-// scalar reference mechanics of beam_timoshenko.h / beam_break.h:
-//  * forces, torques and energies equal beam_state()/beam_forces() to 1e-12 relative,
-//    for small and large end rotations (series path and exact atan2 path), non-unit
-//    quaternions and any chord direction;
+// scalar beam of beam_timoshenko.h (beam_state(), unit rotations) and the decision of
+// beam_break.h:
+//  * forces, torques and energies equal beam_state() to 1e-12 relative, for small and
+//    large end rotations (series path and exact atan2 path), non-unit quaternions and
+//    any chord direction;
 //  * the exact path is taken exactly for the beams with |tan(phi/2)| >= 0.1;
-//  * the breaking criteria (one threshold 1/eps_d per beam) flag the same beams as the
-//    scalar criteria;
+//  * the breaking decision (one threshold 1/eps_d per beam) is break_mechanism() of the
+//    scalar beam; for beams within a few ulps of a threshold, the recorded candidates
+//    carry the loop's own decision and values that reproduce it;
 //  * zero-stiffness (broken) beams give zero loads; an empty batch is fine.
 
 #include "beam_batch.h"
-#include "beam_break.h"
 
 #include <gtest/gtest.h>
 
@@ -35,6 +36,11 @@ struct Scene {
 
 // nb independent beams (atoms 2n, 2n+1): random reference geometry, then a random
 // stretch, chord rotation and node rotations of amplitude rot (radians).
+double below(double x)
+{
+  return std::nextafter(x, 0.0);
+}
+
 Scene make_scene(int nb, double rot, unsigned seed)
 {
   std::mt19937 g(seed);
@@ -88,15 +94,33 @@ void expect_same_loads(const Scene &s, const BeamBatchOut &out, double tol)
 {
   for (int n = 0; n < s.batch.size(); n++) {
     const BeamState b = reference_state(s, n);
-    const BeamForces f = beam_forces(b);
-    const double fs = std::hypot(f.fix, f.fiy) + std::fabs(b.N) + 1e-300;
+    const double fs = std::hypot(b.fx, b.fy) + std::fabs(b.N) + 1e-300;
     const double ms = std::fabs(b.Mi) + std::fabs(b.Mj) + 1e-300;
-    EXPECT_NEAR(out.fx[n], f.fix, tol * fs) << "beam " << n;
-    EXPECT_NEAR(out.fy[n], f.fiy, tol * fs) << "beam " << n;
-    EXPECT_NEAR(out.ti[n], f.ti, tol * ms) << "beam " << n;
-    EXPECT_NEAR(out.tj[n], f.tj, tol * ms) << "beam " << n;
+    EXPECT_NEAR(out.fx[n], b.fx, tol * fs) << "beam " << n;
+    EXPECT_NEAR(out.fy[n], b.fy, tol * fs) << "beam " << n;
+    EXPECT_NEAR(out.ti[n], b.ti, tol * ms) << "beam " << n;
+    EXPECT_NEAR(out.tj[n], b.tj, tol * ms) << "beam " << n;
     EXPECT_NEAR(out.energy[n], b.energy, tol * std::fabs(b.energy) + 1e-300) << "beam " << n;
   }
+}
+
+// the peel load of the scalar beam n: N |e.t|
+double pull_of(const Scene &s, const BeamState &b, int n, double tx, double ty)
+{
+  const int i = s.batch.i[n], j = s.batch.j[n];
+  return peel_measure(b.N, (s.x[3 * j] - s.x[3 * i]) * b.linv, (s.x[3 * j + 1] - s.x[3 * i + 1]) * b.linv, tx, ty);
+}
+
+BreakParams params(double inv_p2, bool peel, double coef, double tx, double ty, bool crush)
+{
+  BreakParams p;
+  p.inv_p2 = inv_p2;
+  p.peel = peel ? 1 : 0;
+  p.peel_coef = coef;
+  p.tx = tx;
+  p.ty = ty;
+  p.crush = crush ? 1 : 0;
+  return p;
 }
 
 }    // namespace
@@ -150,50 +174,136 @@ TEST(BeamBatch, ZeroStiffnessAndEmpty)
   EXPECT_TRUE(out.hits.empty());
 }
 
-TEST(BeamBatch, BreakingCriteriaFlagTheSameBeams)
+TEST(BeamBatch, BreakingDecisionIsBreakMechanismOfTheBeam)
 {
   for (const double rot : {0.05, 1.0}) {
     const Scene s = make_scene(2001, rot, 4);
     const int nb = s.batch.size();
     std::mt19937 g(9);
     std::uniform_real_distribution<double> U(0.0, 1.0);
-    std::vector<double> inv_eps(nb), inv_rot(nb);
+    std::vector<double> inv_eps(nb);
     const double inv_p2 = 0.5, coef = 10.0;    // peel force threshold = coef eps_d
     const double tx = std::cos(0.3), ty = std::sin(0.3);
     for (int n = 0; n < nb; n++) {
       const double eps_d = 0.005 + 0.02 * U(g);
       // some beams cannot break (0), some are too strong to rupture but can peel (eps_d = 1)
       inv_eps[n] = (n % 11 == 0) ? 0.0 : (n % 7 == 0) ? 1.0 : 1.0 / eps_d;
-      inv_rot[n] = inv_eps[n] * inv_p2;
     }
     for (const int mode : {0, 1, 2}) {    // no peel, peel, peel + crush
-      const bool with_peel = mode > 0, crush = mode == 2;
-      BeamBatchCheck chk{inv_eps.data(), inv_p2, with_peel ? 1 : 0, coef, tx, ty, crush ? 1 : 0};
+      const BreakParams bp = params(inv_p2, mode > 0, coef, tx, ty, mode == 2);
+      BreakParams crush = bp;
+      crush.crush = 1;
+      const BreakCheckRequest chk{bp, inv_eps.data()};
       BeamBatchOut out;
       beam_batch_forces(s.batch, 0, s.batch.size(), s.x.data(), s.q.data(), false, &chk, out);
-      std::vector<char> hit(nb, 0);
-      for (int n : out.hits) hit[n] = 1;
-      int nrupt = 0, npeel = 0, nhit = 0, ncrush = 0;
+      std::vector<int> hit(nb, BREAK_NONE);
+      for (const BreakCandidate &h : out.hits) hit[h.bond] = h.mechanism;
+      int nmech[3] = {0, 0, 0}, ncrush = 0;
       for (int n = 0; n < nb; n++) {
         const BeamState b = reference_state(s, n);
-        const BeamForces f = beam_forces(b);
-        const double rm = rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_rot[n], crush);
+        const double pull = pull_of(s, b, n, tx, ty);
+        const BreakMeasures m = break_measures(b.strain, b.phi_i, b.phi_j, pull, inv_eps[n], bp);
         // beams that only the crush option breaks: compressed and bent past the threshold
-        ncrush += b.strain < 0.0 && rupture_measure_inv(b.strain, b.phi_i, b.phi_j, inv_eps[n], inv_rot[n], true) >= 1.0;
-        const double pm = inv_eps[n] > 0.0 ? peel_measure(b.N, b.ex, b.ey, tx, ty) / (coef / inv_eps[n]) : 0.0;
-        if (std::fabs(rm - 1.0) < 1e-9 || std::fabs(pm - 1.0) < 1e-9) continue;    // ties
-        const bool expect = rm >= 1.0 || (with_peel && pm >= 1.0);
-        EXPECT_EQ(hit[n] != 0, expect) << "beam " << n << " rm " << rm << " pm " << pm;
-        nrupt += rm >= 1.0;
-        npeel += with_peel && rm < 1.0 && pm >= 1.0;
-        nhit += hit[n];
+        ncrush += b.strain < 0.0 && break_mechanism(b.strain, b.phi_i, b.phi_j, 0.0, inv_eps[n], crush) == BREAK_RUPTURE;
+        if (std::fabs(m.rupture - 1.0) < 1e-9 || std::fabs(m.peel / coef - 1.0) < 1e-9) continue;    // ties
+        const BreakMechanism expect = break_mechanism(b.strain, b.phi_i, b.phi_j, pull, inv_eps[n], bp);
+        EXPECT_EQ(hit[n], expect) << "beam " << n << " rupture " << m.rupture << " peel " << m.peel;
+        EXPECT_EQ((int) out.flag[n] >> 1, hit[n]) << "beam " << n;
+        nmech[expect]++;
       }
       // the test means something: both criteria fire for some beams, not for all
-      EXPECT_GT(nrupt, 20);
-      EXPECT_LT(nhit, nb - 20);
-      if (with_peel) EXPECT_GT(npeel, 20);
+      EXPECT_GT(nmech[BREAK_RUPTURE], 20);
+      EXPECT_GT(nmech[BREAK_NONE], 20);
+      if (mode > 0) EXPECT_GT(nmech[BREAK_PEEL], 20);
       EXPECT_GT(ncrush, 20);    // crush on and off differ for many beams of the scene
     }
+  }
+}
+
+// Beams within a few ulps of the rupture threshold (peel off; peel met as well) and of
+// the peel threshold (rupture far): the loop's decision on either side is exactly
+// break_mechanism() of the values it records, and the candidates carry that decision.
+TEST(BeamBatch, RecordedMechanismIsTheLoopDecision)
+{
+  const Scene s0 = make_scene(60, 0.35, 6);    // series and exact-path beams
+  const int nb0 = s0.batch.size();
+  const double inv_p2 = 0.5, tx = std::cos(0.3), ty = std::sin(0.3);
+  const BreakParams peel_off = params(inv_p2, false, 0.0, tx, ty, false);
+  // the loop's own values of every tensile beam: they all break at a huge 1/eps_d
+  const std::vector<double> huge(nb0, 1e9);
+  const BreakCheckRequest all{params(inv_p2, true, 1.0, tx, ty, false), huge.data()};
+  BeamBatchOut first;
+  beam_batch_forces(s0.batch, 0, nb0, s0.x.data(), s0.q.data(), true, &all, first);
+  // tensile beams: 1/eps_d at which the rupture measure of those values reaches 1
+  std::vector<BreakCandidate> beams;
+  std::vector<double> ie_rupture;
+  for (const BreakCandidate &h : first.hits) {
+    if (h.strain <= 0.0 || h.pull <= 0.0) continue;
+    auto meets = [&](double x) { return break_mechanism(h.strain, h.phi_i, h.phi_j, 0.0, x, peel_off) != BREAK_NONE; };
+    const double a = h.strain * h.strain, c = std::max(std::fabs(h.phi_i), std::fabs(h.phi_j)) * inv_p2;
+    double ie = 2.0 / (c + std::sqrt(c * c + 4.0 * a));    // root of a ie^2 + c ie = 1
+    while (meets(ie)) ie = below(ie);
+    while (!meets(ie)) ie = std::nextafter(ie, 1e300);
+    beams.push_back(h);
+    ie_rupture.push_back(ie);
+  }
+  ASSERT_GT(beams.size(), 20u);
+  // peel coefficient: every beam peels at half its rupture threshold or earlier
+  double coef = 1e300;
+  for (size_t k = 0; k < beams.size(); k++) coef = std::min(coef, 0.5 * beams[k].pull * ie_rupture[k]);
+  const BreakParams peel_on = params(inv_p2, true, coef, tx, ty, false);
+  // every beam at 1/eps_d = ie0 (1 + k ulp), k = -K..K, around the rupture threshold
+  // (groups 0: peel off, 1: peel on) and the peel threshold coef / pull (group 2)
+  constexpr int K = 6;
+  for (int group = 0; group < 3; group++) {
+    const BreakParams &bp = group == 0 ? peel_off : peel_on;
+    Scene s = s0;
+    s.batch.clear();
+    std::vector<double> inv_eps;
+    std::vector<int> expect;
+    for (size_t k = 0; k < beams.size(); k++) {
+      const BreakCandidate &h = beams[k];
+      double ie = group < 2 ? ie_rupture[k] : coef / h.pull;
+      if (group == 2) {    // the smallest 1/eps_d at which these values peel
+        auto peels = [&](double x) { return break_mechanism(h.strain, h.phi_i, h.phi_j, h.pull, x, bp) == BREAK_PEEL; };
+        while (peels(ie)) ie = below(ie);
+        while (!peels(ie)) ie = std::nextafter(ie, 1e300);
+      }
+      for (int u = 0; u < K; u++) ie = below(ie);
+      for (int u = -K; u <= K; u++, ie = std::nextafter(ie, 1e300)) {
+        s.batch.add(s0.batch.i[h.bond], s0.batch.j[h.bond], s0.ref[h.bond], s0.k[h.bond]);
+        inv_eps.push_back(ie);
+        expect.push_back(break_mechanism(h.strain, h.phi_i, h.phi_j, h.pull, ie, bp));
+      }
+    }
+    const BreakCheckRequest chk{bp, inv_eps.data()};
+    BeamBatchOut out;
+    beam_batch_forces(s.batch, 0, s.batch.size(), s.x.data(), s.q.data(), true, &chk, out);
+    std::vector<int> rec(s.batch.size(), BREAK_NONE);
+    for (const BreakCandidate &h : out.hits) {
+      rec[h.bond] = h.mechanism;
+      // the recorded values reproduce the recorded decision, and are the loop's
+      EXPECT_EQ(break_mechanism(h.strain, h.phi_i, h.phi_j, h.pull, inv_eps[h.bond], bp), h.mechanism)
+          << "group " << group << " entry " << h.bond;
+      EXPECT_EQ(h.measure, break_measure((BreakMechanism) h.mechanism, h.strain, h.phi_i, h.phi_j, h.pull,
+                                         inv_eps[h.bond], bp));
+      EXPECT_EQ(h.i1, s.batch.i[h.bond]);
+      EXPECT_EQ(h.i2, s.batch.j[h.bond]);
+      EXPECT_EQ(h.energy, out.energy[h.bond]);
+    }
+    EXPECT_FALSE(out.slow.empty());    // both paths are among the beams
+    const int lo = group == 1 ? BREAK_PEEL : BREAK_NONE, hi = group == 2 ? BREAK_PEEL : BREAK_RUPTURE;
+    int nlo = 0, nhi = 0;
+    for (size_t n = 0; n < rec.size(); n++) {
+      // the loop's decision (its flag), the recorded mechanism and break_mechanism() agree
+      EXPECT_EQ(rec[n], expect[n]) << "group " << group << " entry " << n;
+      EXPECT_EQ((int) out.flag[n] >> 1, rec[n]) << "group " << group << " entry " << n;
+      nlo += rec[n] == lo;
+      nhi += rec[n] == hi;
+    }
+    // both sides of the threshold: K entries below it and K + 1 at or above, per beam
+    EXPECT_EQ(nlo, (int) (K * beams.size())) << "group " << group;
+    EXPECT_EQ(nhi, (int) ((K + 1) * beams.size())) << "group " << group;
   }
 }
 
@@ -202,10 +312,10 @@ TEST(BeamBatch, ChunksGiveTheSameResultsAsOnePass)
   const Scene s = make_scene(1000, 0.4, 5);    // a mix of series and exact beams
   const int nb = s.batch.size();
   std::vector<double> inv_eps(nb, 1.0 / 0.01);
-  const BeamBatchCheck chk{inv_eps.data(), 0.01 / 0.6, 1, 1.0e11, 1.0, 0.0};
+  const BreakCheckRequest chk{params(0.01 / 0.6, true, 1.0e11, 1.0, 0.0, false), inv_eps.data()};
   BeamBatchOut all, part;
   beam_batch_forces(s.batch, 0, nb, s.x.data(), s.q.data(), true, &chk, all);
-  std::vector<int> slow, hits;
+  std::vector<int> slow, hits, mech;
   for (int first = 0; first < nb; first += 37) {
     const int last = std::min(nb, first + 37);
     beam_batch_forces(s.batch, first, last, s.x.data(), s.q.data(), true, &chk, part);
@@ -217,10 +327,19 @@ TEST(BeamBatch, ChunksGiveTheSameResultsAsOnePass)
       EXPECT_EQ(part.energy[n - first], all.energy[n]);
     }
     slow.insert(slow.end(), part.slow.begin(), part.slow.end());
-    hits.insert(hits.end(), part.hits.begin(), part.hits.end());
+    for (const BreakCandidate &h : part.hits) {
+      hits.push_back(h.bond);
+      mech.push_back(h.mechanism);
+    }
   }
   EXPECT_EQ(slow, all.slow);
-  EXPECT_EQ(hits, all.hits);
+  std::vector<int> all_hits, all_mech;
+  for (const BreakCandidate &h : all.hits) {
+    all_hits.push_back(h.bond);
+    all_mech.push_back(h.mechanism);
+  }
+  EXPECT_EQ(hits, all_hits);
+  EXPECT_EQ(mech, all_mech);
   EXPECT_GT(all.slow.size(), 100u);
   EXPECT_GT(all.hits.size(), 10u);
 }

@@ -1,4 +1,7 @@
-// Pure breaking criteria and quenched disorder (beam_break.h).
+// Pure breaking criteria and quenched disorder (beam_break.h): the Weibull thresholds,
+// the rupture and peel measures against their documented formulas, and the decision
+// break_mechanism() at its thresholds (exact binary fractions, so that the side of
+// each threshold is known without the code under test) and its precedence.
 #include "beam_break.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +12,22 @@
 #include <vector>
 
 using namespace WoodBeam;
+
+namespace {
+
+// the rupture measure of break_measures() for threshold ed and bending weight p2
+double rupture_measure(double strain, double phi_i, double phi_j, double ed, double p2, bool crush)
+{
+  const BreakParams p = break_params(p2, 1.0, false, 0.0, 0.0, 0.0, crush);
+  return break_measures(strain, phi_i, phi_j, 0.0, 1.0 / ed, p).rupture;
+}
+
+double below(double x)
+{
+  return std::nextafter(x, 0.0);
+}
+
+}    // namespace
 
 // Kolmogorov-Smirnov: 1e5 thresholds of consecutive beams against the Weibull CDF.
 TEST(BeamBreak, WeibullThresholdsPassKolmogorovSmirnovAt1Percent)
@@ -113,4 +132,65 @@ TEST(BeamBreak, PeelMeasureIsTheAxialPullAlongT)
   EXPECT_NEAR(peel_measure(2.0, -c, -s, 1.0, 0.0), 2.0 * c, 1e-15);
   // t at an angle: only the projection of the chord on t counts
   EXPECT_NEAR(peel_measure(2.0, 1.0, 0.0, c, s), 2.0 * c, 1e-15);
+}
+
+TEST(BeamBreak, BreakParamsFromKeywords)
+{
+  const BreakParams p = break_params(2.5, 0.004, true, 3.0e3, 2.0, 30.0, true);
+  EXPECT_DOUBLE_EQ(p.inv_p2, 0.4);
+  EXPECT_DOUBLE_EQ(p.peel_coef, 3.0e3 * 2.0 / 0.004);
+  EXPECT_NEAR(p.tx, std::sqrt(3.0) / 2.0, 1e-15);
+  EXPECT_NEAR(p.ty, 0.5, 1e-15);
+  EXPECT_EQ(p.peel, 1);
+  EXPECT_EQ(p.crush, 1);
+  const BreakParams q = break_params(1.0, 0.004, false, 3.0e3, 2.0, 30.0, false);
+  EXPECT_EQ(q.peel, 0);
+  EXPECT_EQ(q.crush, 0);
+  EXPECT_EQ(q.peel_coef, 0.0);
+}
+
+// Thresholds 1/eps_d = 4, p2 = 2, peel coefficient 3 (peels at pull >= 3/4): every value
+// below is a binary fraction, so the measures are exact and each case is on a known side.
+TEST(BeamBreak, MechanismAtTheThresholds)
+{
+  const double ie = 4.0;
+  const BreakParams on = break_params(2.0, 1.0, true, 3.0, 1.0, 0.0, false);
+  BreakParams off = on;
+  off.peel = 0;
+  auto mech = [&](double strain, double phi, double pull, const BreakParams &p) {
+    const BreakMechanism m = break_mechanism(strain, phi, -0.5 * phi, pull, ie, p);
+    EXPECT_EQ((double) m, break_mechanism<double>(strain, phi, -0.5 * phi, pull, ie, p));
+    return m;
+  };
+  // tension alone: (strain ie)^2 >= 1 at strain = 1/4
+  EXPECT_EQ(mech(0.25, 0.0, 0.0, on), BREAK_RUPTURE);
+  EXPECT_EQ(mech(below(0.25), 0.0, 0.0, on), BREAK_NONE);
+  // bending alone: phi ie / p2 >= 1 at phi = 1/2 (either sign, either end)
+  EXPECT_EQ(mech(0.0, 0.5, 0.0, on), BREAK_RUPTURE);
+  EXPECT_EQ(mech(0.0, -0.5, 0.0, on), BREAK_RUPTURE);
+  EXPECT_EQ(mech(0.0, below(0.5), 0.0, on), BREAK_NONE);
+  EXPECT_EQ(break_mechanism(0.0, 0.1, -0.5, 0.0, ie, on), BREAK_RUPTURE);
+  // tension plus bending: 1/4 + 3/4
+  EXPECT_EQ(mech(0.125, 0.375, 0.0, on), BREAK_RUPTURE);
+  EXPECT_EQ(mech(0.125, below(0.375), 0.0, on), BREAK_NONE);
+  // peeling: pull ie >= 3 at pull = 3/4; only where it is on
+  EXPECT_EQ(mech(0.0, 0.0, 0.75, on), BREAK_PEEL);
+  EXPECT_EQ(mech(0.0, 0.0, below(0.75), on), BREAK_NONE);
+  EXPECT_EQ(mech(0.0, 0.0, 1e6, off), BREAK_NONE);
+  // both met: rupture wins; just below the rupture threshold: peel
+  EXPECT_EQ(mech(0.25, 0.0, 0.75, on), BREAK_RUPTURE);
+  EXPECT_EQ(mech(below(0.25), 0.0, 0.75, on), BREAK_PEEL);
+  EXPECT_EQ(mech(0.0, 0.5, 1e6, on), BREAK_RUPTURE);
+  // a beam with inv_eps = 0 never breaks
+  EXPECT_EQ(break_mechanism(1.0, 3.0, 3.0, 1e6, 0.0, on), BREAK_NONE);
+  // bending under compression: only with crush
+  BreakParams crush = on;
+  crush.crush = 1;
+  EXPECT_EQ(mech(-0.25, 1.0, 0.0, on), BREAK_NONE);
+  EXPECT_EQ(mech(-0.25, 1.0, 0.0, crush), BREAK_RUPTURE);
+  // the recorded measure: rupture measure of a rupture, the pull of a peel
+  EXPECT_EQ(break_measure(BREAK_RUPTURE, 0.125, 0.375, 0.0, 0.75, ie, on), 1.0);
+  EXPECT_EQ(break_measure(BREAK_RUPTURE, 0.5, 0.0, 0.0, 0.0, ie, on), 4.0);
+  EXPECT_EQ(break_measure(BREAK_PEEL, 0.0, 0.0, 0.0, 0.75, ie, on), 0.75);
+  EXPECT_EQ(break_measures(0.125, 0.375, 0.0, 0.75, ie, on).peel, 3.0);
 }

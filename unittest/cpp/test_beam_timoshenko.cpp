@@ -7,7 +7,7 @@
 //  * the linearisation at the stress-free state is the standard Timoshenko element
 //    (matrix written out independently here) for any beam direction;
 //  * one beam clamped at i: tip flexibility = Timoshenko cantilever (P L^3/3EI + P L/GA ...);
-//  * relabelling i <-> j, quaternion helper, energy >= 0, Gershgorin bound.
+//  * relabelling i <-> j, quaternion helpers, energy >= 0, Gershgorin bound.
 
 #include "beam_timoshenko.h"
 
@@ -69,13 +69,12 @@ struct Frame {
       const Node &a = s[b.i], &c = s[b.j];
       const BeamState st = beam_state(b.k, b.ref, c.x - a.x, c.y - a.y, std::cos(a.th),
                                       std::sin(a.th), std::cos(c.th), std::sin(c.th));
-      const BeamForces fb = beam_forces(st);
-      f[b.i][0] += fb.fix;
-      f[b.i][1] += fb.fiy;
-      f[b.i][2] += fb.ti;
-      f[b.j][0] -= fb.fix;
-      f[b.j][1] -= fb.fiy;
-      f[b.j][2] += fb.tj;
+      f[b.i][0] += st.fx;
+      f[b.i][1] += st.fy;
+      f[b.i][2] += st.ti;
+      f[b.j][0] -= st.fx;
+      f[b.j][1] -= st.fy;
+      f[b.j][2] += st.tj;
     }
     return f;
   }
@@ -378,13 +377,12 @@ TEST(BeamTimoshenko, RelabellingEndsIsSymmetric)
                                     std::sin(aj));
     const BeamState s2 = beam_state(k, r2, -dx, -dy, std::cos(aj), std::sin(aj), std::cos(ai),
                                     std::sin(ai));
-    const BeamForces f1 = beam_forces(s1), f2 = beam_forces(s2);
     const double sc = std::fabs(s1.N) + std::fabs(s1.V) + 1e-300;
     EXPECT_NEAR(s1.energy, s2.energy, 1e-12 * std::fabs(s1.energy));
-    EXPECT_NEAR(f1.fix, -f2.fix, 1e-12 * sc);
-    EXPECT_NEAR(f1.fiy, -f2.fiy, 1e-12 * sc);
-    EXPECT_NEAR(f1.ti, f2.tj, 1e-12 * (std::fabs(s1.Mi) + std::fabs(s1.Mj)));
-    EXPECT_NEAR(f1.tj, f2.ti, 1e-12 * (std::fabs(s1.Mi) + std::fabs(s1.Mj)));
+    EXPECT_NEAR(s1.fx, -s2.fx, 1e-12 * sc);
+    EXPECT_NEAR(s1.fy, -s2.fy, 1e-12 * sc);
+    EXPECT_NEAR(s1.ti, s2.tj, 1e-12 * (std::fabs(s1.Mi) + std::fabs(s1.Mj)));
+    EXPECT_NEAR(s1.tj, s2.ti, 1e-12 * (std::fabs(s1.Mi) + std::fabs(s1.Mj)));
     EXPECT_GE(s1.energy, 0.0);
   }
 }
@@ -411,9 +409,37 @@ TEST(BeamTimoshenko, StateIsConsistent)
   EXPECT_NEAR(s.V, (s.Mi + s.Mj) / (10.0 * (1 + e)), 1e-12 * std::fabs(s.V));
   const double U = 0.5 * k.ka * 1e-4 + 0.5 * k.kb * (pi_ * pi_ + pj * pj) + k.kc * pi_ * pj;
   EXPECT_NEAR(s.energy, U, 1e-12 * U);
-  // tension pulls node i towards j (+x)
-  const BeamForces f = beam_forces(s);
-  EXPECT_GT(f.fix, 0.0);
+  EXPECT_NEAR(s.l, 10.0 * (1 + e), 1e-14);
+  EXPECT_NEAR(s.l * s.linv, 1.0, 1e-15);
+  // F_i = N e - V n with e = +x, n = +y; torques -M
+  EXPECT_NEAR(s.fx, s.N, 1e-12 * std::fabs(s.N));
+  EXPECT_NEAR(s.fy, -s.V, 1e-12 * std::fabs(s.V));
+  EXPECT_EQ(s.ti, -s.Mi);
+  EXPECT_EQ(s.tj, -s.Mj);
+  EXPECT_GT(s.fx, 0.0);    // tension pulls node i towards j (+x)
+}
+
+// beam_state_quat() reads the nodes' quaternions as the force loop does (no
+// normalisation): the same state as beam_state() with unit rotations, for any norm.
+TEST(BeamTimoshenko, QuaternionStateIgnoresTheNorm)
+{
+  const BeamStiffness k = beam_stiffness(1000.0, 400.0, 2.0, 1.5, 10.0);
+  const BeamReference r = beam_reference(8.0, 6.0, std::cos(0.4), std::sin(0.4), std::cos(-1.0),
+                                         std::sin(-1.0));
+  for (double rot : {0.05, 1.5}) {    // series and exact path
+    const double ti = 0.4 + 0.3 + rot, tj = -1.0 + 0.3 - 0.5 * rot, dx = 8.3, dy = 6.4;
+    const BeamState ref = beam_state(k, r, dx, dy, std::cos(ti), std::sin(ti), std::cos(tj), std::sin(tj));
+    for (double scale : {1.0, 1.0 + 1e-3, 0.7}) {
+      const double qi[4] = {scale * std::cos(ti / 2), 0, 0, scale * std::sin(ti / 2)};
+      const double qj[4] = {scale * std::cos(tj / 2), 0, 0, scale * std::sin(tj / 2)};
+      const BeamState s = beam_state_quat(k, r, dx, dy, qi, qj);
+      EXPECT_NEAR(s.phi_i, ref.phi_i, 1e-14);
+      EXPECT_NEAR(s.phi_j, ref.phi_j, 1e-14);
+      EXPECT_NEAR(s.strain, ref.strain, 1e-15);
+      EXPECT_NEAR(s.fx, ref.fx, 1e-12 * std::fabs(ref.N));
+      EXPECT_NEAR(s.energy, ref.energy, 1e-12 * ref.energy);
+    }
+  }
 }
 
 TEST(BeamTimoshenko, QuaternionHelper)
