@@ -14,7 +14,6 @@
 #include "neighbor.h"
 #include "update.h"
 
-#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;

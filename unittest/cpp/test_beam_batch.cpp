@@ -220,6 +220,68 @@ TEST(BeamBatch, BreakingDecisionIsBreakMechanismOfTheBeam)
   }
 }
 
+namespace {
+
+// the smallest 1/eps_d at which a beam's values meet pred (monotone in 1/eps_d), from a guess
+template <class Pred> double smallest_meeting(Pred pred, double ie)
+{
+  while (pred(ie)) ie = below(ie);
+  while (!pred(ie)) ie = std::nextafter(ie, 1e300);
+  return ie;
+}
+
+// The beams (the loop's values, h) each at 1/eps_d = ie0 (1 + k ulp), k = -K..K, in one
+// batch: the decision of the loop on both sides of ie0 (lo below, hi at and above) is
+// break_mechanism() of those values, and the candidates record it.
+void check_threshold_scan(const Scene &s0, const std::vector<BreakCandidate> &beams,
+                          const std::vector<double> &ie0, const BreakParams &bp, int lo, int hi)
+{
+  constexpr int K = 6;
+  Scene s = s0;
+  s.batch.clear();
+  std::vector<double> inv_eps;
+  std::vector<int> expect;
+  for (size_t k = 0; k < beams.size(); k++) {
+    const BreakCandidate &h = beams[k];
+    double ie = ie0[k];
+    for (int u = 0; u < K; u++) ie = below(ie);
+    for (int u = -K; u <= K; u++, ie = std::nextafter(ie, 1e300)) {
+      s.batch.add(s0.batch.i[h.bond], s0.batch.j[h.bond], s0.ref[h.bond], s0.k[h.bond]);
+      inv_eps.push_back(ie);
+      expect.push_back(break_mechanism(h.strain, h.phi_i, h.phi_j, h.pull, ie, bp));
+    }
+  }
+  const BreakCheckRequest chk{bp, inv_eps.data()};
+  BeamBatchOut out;
+  beam_batch_forces(s.batch, 0, s.batch.size(), s.x.data(), s.q.data(), true, &chk, out);
+  std::vector<int> rec(s.batch.size(), BREAK_NONE);
+  for (const BreakCandidate &h : out.hits) {
+    rec[h.bond] = h.mechanism;
+    // the recorded values reproduce the recorded decision, and are the loop's
+    EXPECT_EQ(break_mechanism(h.strain, h.phi_i, h.phi_j, h.pull, inv_eps[h.bond], bp), h.mechanism)
+        << "entry " << h.bond;
+    EXPECT_EQ(h.measure, break_measure((BreakMechanism) h.mechanism, h.strain, h.phi_i, h.phi_j, h.pull,
+                                       inv_eps[h.bond], bp));
+    EXPECT_EQ(h.i1, s.batch.i[h.bond]);
+    EXPECT_EQ(h.i2, s.batch.j[h.bond]);
+    EXPECT_EQ(h.energy, out.energy[h.bond]);
+  }
+  EXPECT_FALSE(out.slow.empty());    // both paths are among the beams
+  int nlo = 0, nhi = 0;
+  for (size_t n = 0; n < rec.size(); n++) {
+    // the loop's decision (its flag), the recorded mechanism and break_mechanism() agree
+    EXPECT_EQ(rec[n], expect[n]) << "entry " << n;
+    EXPECT_EQ((int) out.flag[n] >> 1, rec[n]) << "entry " << n;
+    nlo += rec[n] == lo;
+    nhi += rec[n] == hi;
+  }
+  // both sides of the threshold: K entries below it and K + 1 at or above, per beam
+  EXPECT_EQ(nlo, (int) (K * beams.size()));
+  EXPECT_EQ(nhi, (int) ((K + 1) * beams.size()));
+}
+
+}    // namespace
+
 // Beams within a few ulps of the rupture threshold (peel off; peel met as well) and of
 // the peel threshold (rupture far): the loop's decision on either side is exactly
 // break_mechanism() of the values it records, and the candidates carry that decision.
@@ -236,75 +298,28 @@ TEST(BeamBatch, RecordedMechanismIsTheLoopDecision)
   beam_batch_forces(s0.batch, 0, nb0, s0.x.data(), s0.q.data(), true, &all, first);
   // tensile beams: 1/eps_d at which the rupture measure of those values reaches 1
   std::vector<BreakCandidate> beams;
-  std::vector<double> ie_rupture;
+  std::vector<double> ie_rupture, ie_peel;
   for (const BreakCandidate &h : first.hits) {
     if (h.strain <= 0.0 || h.pull <= 0.0) continue;
-    auto meets = [&](double x) { return break_mechanism(h.strain, h.phi_i, h.phi_j, 0.0, x, peel_off) != BREAK_NONE; };
     const double a = h.strain * h.strain, c = std::max(std::fabs(h.phi_i), std::fabs(h.phi_j)) * inv_p2;
-    double ie = 2.0 / (c + std::sqrt(c * c + 4.0 * a));    // root of a ie^2 + c ie = 1
-    while (meets(ie)) ie = below(ie);
-    while (!meets(ie)) ie = std::nextafter(ie, 1e300);
+    const double guess = 2.0 / (c + std::sqrt(c * c + 4.0 * a));    // root of a ie^2 + c ie = 1
     beams.push_back(h);
-    ie_rupture.push_back(ie);
+    ie_rupture.push_back(smallest_meeting(
+        [&](double x) { return break_mechanism(h.strain, h.phi_i, h.phi_j, 0.0, x, peel_off) != BREAK_NONE; },
+        guess));
   }
   ASSERT_GT(beams.size(), 20u);
   // peel coefficient: every beam peels at half its rupture threshold or earlier
   double coef = 1e300;
   for (size_t k = 0; k < beams.size(); k++) coef = std::min(coef, 0.5 * beams[k].pull * ie_rupture[k]);
   const BreakParams peel_on = params(inv_p2, true, coef, tx, ty, false);
-  // every beam at 1/eps_d = ie0 (1 + k ulp), k = -K..K, around the rupture threshold
-  // (groups 0: peel off, 1: peel on) and the peel threshold coef / pull (group 2)
-  constexpr int K = 6;
-  for (int group = 0; group < 3; group++) {
-    const BreakParams &bp = group == 0 ? peel_off : peel_on;
-    Scene s = s0;
-    s.batch.clear();
-    std::vector<double> inv_eps;
-    std::vector<int> expect;
-    for (size_t k = 0; k < beams.size(); k++) {
-      const BreakCandidate &h = beams[k];
-      double ie = group < 2 ? ie_rupture[k] : coef / h.pull;
-      if (group == 2) {    // the smallest 1/eps_d at which these values peel
-        auto peels = [&](double x) { return break_mechanism(h.strain, h.phi_i, h.phi_j, h.pull, x, bp) == BREAK_PEEL; };
-        while (peels(ie)) ie = below(ie);
-        while (!peels(ie)) ie = std::nextafter(ie, 1e300);
-      }
-      for (int u = 0; u < K; u++) ie = below(ie);
-      for (int u = -K; u <= K; u++, ie = std::nextafter(ie, 1e300)) {
-        s.batch.add(s0.batch.i[h.bond], s0.batch.j[h.bond], s0.ref[h.bond], s0.k[h.bond]);
-        inv_eps.push_back(ie);
-        expect.push_back(break_mechanism(h.strain, h.phi_i, h.phi_j, h.pull, ie, bp));
-      }
-    }
-    const BreakCheckRequest chk{bp, inv_eps.data()};
-    BeamBatchOut out;
-    beam_batch_forces(s.batch, 0, s.batch.size(), s.x.data(), s.q.data(), true, &chk, out);
-    std::vector<int> rec(s.batch.size(), BREAK_NONE);
-    for (const BreakCandidate &h : out.hits) {
-      rec[h.bond] = h.mechanism;
-      // the recorded values reproduce the recorded decision, and are the loop's
-      EXPECT_EQ(break_mechanism(h.strain, h.phi_i, h.phi_j, h.pull, inv_eps[h.bond], bp), h.mechanism)
-          << "group " << group << " entry " << h.bond;
-      EXPECT_EQ(h.measure, break_measure((BreakMechanism) h.mechanism, h.strain, h.phi_i, h.phi_j, h.pull,
-                                         inv_eps[h.bond], bp));
-      EXPECT_EQ(h.i1, s.batch.i[h.bond]);
-      EXPECT_EQ(h.i2, s.batch.j[h.bond]);
-      EXPECT_EQ(h.energy, out.energy[h.bond]);
-    }
-    EXPECT_FALSE(out.slow.empty());    // both paths are among the beams
-    const int lo = group == 1 ? BREAK_PEEL : BREAK_NONE, hi = group == 2 ? BREAK_PEEL : BREAK_RUPTURE;
-    int nlo = 0, nhi = 0;
-    for (size_t n = 0; n < rec.size(); n++) {
-      // the loop's decision (its flag), the recorded mechanism and break_mechanism() agree
-      EXPECT_EQ(rec[n], expect[n]) << "group " << group << " entry " << n;
-      EXPECT_EQ((int) out.flag[n] >> 1, rec[n]) << "group " << group << " entry " << n;
-      nlo += rec[n] == lo;
-      nhi += rec[n] == hi;
-    }
-    // both sides of the threshold: K entries below it and K + 1 at or above, per beam
-    EXPECT_EQ(nlo, (int) (K * beams.size())) << "group " << group;
-    EXPECT_EQ(nhi, (int) ((K + 1) * beams.size())) << "group " << group;
-  }
+  for (const BreakCandidate &h : beams)
+    ie_peel.push_back(smallest_meeting(
+        [&](double x) { return break_mechanism(h.strain, h.phi_i, h.phi_j, h.pull, x, peel_on) == BREAK_PEEL; },
+        coef / h.pull));
+  check_threshold_scan(s0, beams, ie_rupture, peel_off, BREAK_NONE, BREAK_RUPTURE);
+  check_threshold_scan(s0, beams, ie_rupture, peel_on, BREAK_PEEL, BREAK_RUPTURE);
+  check_threshold_scan(s0, beams, ie_peel, peel_on, BREAK_NONE, BREAK_PEEL);
 }
 
 TEST(BeamBatch, ChunksGiveTheSameResultsAsOnePass)

@@ -344,3 +344,103 @@ write_data damaged.data
         return int(line.split()[0])
     assert nbonds("plain.data") == 2     # the LAMMPS behaviour the doc warns about
     assert nbonds("damaged.data") == 1   # beam 1-2 broke, beam 1-3 is intact
+
+
+# --- beams within round-off of a threshold -----------------------------------------
+# Independent beams of length L at 30 degrees (atoms 2k+1, 2k+2), stretched along the
+# chord after the reference is stored so that each sits at the last (or first) position
+# step, one ulp of its x coordinate, below (at or above) its own rupture threshold, as
+# evaluated here in plain double arithmetic. The force loop evaluates the chord with other rounding (FMA,
+# another formula), so for some beams it decides the other way. Whatever it decides,
+# the recorded mechanism must be its decision: with peeling off, a broken beam is a
+# rupture and its recorded measure (from the deciding evaluation) is >= 1.
+NEAR = 60
+ANGLE = math.radians(30.0)
+
+
+def near_threshold_deck(d, peel=""):
+    ex, ey = math.cos(ANGLE), math.sin(ANGLE)
+    a = [(0.0, 5.0 * k) for k in range(NEAR)]
+    b = [(ax + L * ex, ay + L * ey) for ax, ay in a]
+    lines = ["near-threshold beams", "", f"{2 * NEAR} atoms", f"{NEAR} bonds", "1 atom types",
+             "1 bond types", "-5 20 xlo xhi", f"-5 {5.0 * NEAR + 10} ylo yhi", "-0.5 0.5 zlo zhi", "",
+             "Atoms # bpm/sphere", ""]
+    for k in range(NEAR):
+        lines.append(f"{2 * k + 1} 1 1 1.0 1.0 {a[k][0]!r} {a[k][1]!r} 0")
+        lines.append(f"{2 * k + 2} 1 1 1.0 1.0 {b[k][0]!r} {b[k][1]!r} 0")
+    lines += ["", "Bonds", ""] + [f"{k + 1} 1 {2 * k + 1} {2 * k + 2}" for k in range(NEAR)]
+    (d / "near.data").write_text("\n".join(lines) + "\n")
+    moves = []
+    for k in range(NEAR):
+        (xa, ya), (xb, yb) = a[k], b[k]
+        L0 = math.sqrt((xb - xa) ** 2 + (yb - ya) ** 2)
+        ie = 1.0 / threshold(2 * k + 1, 2 * k + 2)
+        # node b moved along the chord to the threshold strain (the chord keeps its
+        # direction: no bending), then in ulp steps of x to the first position that
+        # meets the threshold here; even beams one step below
+        y = ya + L0 * (1.0 + 1.0 / ie) * ey
+
+        def meets(x):
+            u = math.sqrt((x - xa) ** 2 + (y - ya) ** 2) - L0
+            return (u / L0 * ie) ** 2 >= 1.0
+        x = xa + L0 * (1.0 + 1.0 / ie) * ex
+        while meets(x):
+            x = math.nextafter(x, -math.inf)
+        while not meets(x):
+            x = math.nextafter(x, math.inf)
+        if k % 2 == 0:
+            x = math.nextafter(x, -math.inf)
+        moves.append(f"set atom {2 * k + 2} x {x!r} y {y!r}")
+    return f"""units micro
+dimension 2
+boundary f f p
+atom_style bpm/sphere
+read_data near.data
+bond_style timoshenko
+bond_coeff 1 {E} {W} {D}
+comm_modify vel yes
+timestep 0.001
+run 0
+{chr(10).join(moves)}
+fix br all beam/break weibull {M_WB} {EPS0} {SEED} p2 1e6 {peel}
+dump d all local 1 dump.events f_br[*]
+dump_modify d format float %.17g
+thermo_style custom step f_br[1] f_br[2]
+run 0
+"""
+
+
+def test_beams_at_the_rupture_threshold_are_recorded_as_the_loop_decided(lmp):
+    res = lmp(near_threshold_deck(lmp.dir))
+    ev = events(res)
+    assert [e[4] for e in ev] == [1.0] * len(ev), "a beam recorded as peeled with peeling off"
+    assert all(e[11] >= 1.0 for e in ev), [e[11] for e in ev if e[11] < 1.0]
+    th = res.thermo()
+    assert th["f_br[1]"][-1] == len(ev) and th["f_br[2]"][-1] == 0
+    # both sides of the threshold are in the scene: beams that broke and beams that did not
+    broken = {int(e[3]) // 2 - 1 for e in ev}
+    assert 0 < len(broken) < NEAR
+    above = sum(1 for k in range(1, NEAR, 2) if k in broken)
+    assert above >= NEAR // 4    # the loop agrees with plain double arithmetic for most
+
+
+def test_beams_at_the_rupture_threshold_with_peeling_met(lmp):
+    """The same beams, and a peel threshold far below: every beam breaks; a rupture
+    (rupture wins) is recorded with its measure >= 1, a peel with the pull that reached
+    p1 A eps_d / eps0 in the loop's own comparison."""
+    p1, area = 0.05, 1.0
+    res = lmp(near_threshold_deck(lmp.dir, peel=f"peel {p1} {area} 30.0"))
+    ev = events(res)
+    assert len(ev) == NEAR
+    coef = p1 * area / EPS0
+    for e in ev:
+        eps_d, measure = e[10], e[11]
+        assert e[4] in (1.0, 2.0)
+        if e[4] == 1.0:
+            assert measure >= 1.0
+        else:
+            assert measure * (1.0 / eps_d) >= coef and e[7] < eps_d * (1 + 1e-12)
+    mech = [e[4] for e in ev]
+    assert mech.count(1.0) > 0 and mech.count(2.0) > 0
+    th = res.thermo()
+    assert th["f_br[1]"][-1] == mech.count(1.0) and th["f_br[2]"][-1] == mech.count(2.0)
