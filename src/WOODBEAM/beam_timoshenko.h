@@ -2,7 +2,7 @@
    WOODBEAM: 2D corotational Timoshenko beam, pure functions (no LAMMPS).
 
    Used by bond_style timoshenko, fix beam/break, fix gear (stiffness bound)
-   and by the C++ unit tests. See doc/bond_timoshenko.rst for the derivation.
+   and by the C++ unit tests. See doc/bond_timoshenko.rst (the element) and doc/derivations.md (its derivation).
    The element below is implemented once, in beam_kernel() (beam_kernel.h):
    beam_state() and the SIMD loop of beam_batch.cpp both call it.
 

@@ -168,7 +168,7 @@ def test_pair_energy_growth_matches_amplification_matrix(lmp):
     expected = math.exp(2.0 * growth_per_step(h) * n) - 1.0
     print("gear energy drift", drift, "expected", expected)
     assert drift == pytest.approx(expected, rel=0.03)
-    assert drift < 1e-2          # the bound stated in doc/fix_gear.rst
+    assert drift < 1e-2          # the bound stated in doc/derivations.md (fix gear)
     res, _ = pair_run(lmp, h / OMEGA, n, VERLET)
     e = res.thermo()["TotEng"]
     assert max(abs(v / e[0] - 1.0) for v in e) < 3e-3      # ~ (w dt)^2 / 4, no drift
