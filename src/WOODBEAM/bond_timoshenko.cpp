@@ -200,7 +200,7 @@ void BondTimoshenko::store_data()
 
 BeamReference BondTimoshenko::decode_reference(const double *h)
 {
-  return BeamReference{std::fabs(h[H_L]), h[H_RIC], h[H_RIS], h[H_RJC], h[H_RJS]};
+  return BeamReference{h[H_L], h[H_RIC], h[H_RIS], h[H_RJC], h[H_RJS]};
 }
 
 BeamReference BondTimoshenko::reference(int n) const
@@ -318,8 +318,12 @@ void BondTimoshenko::build_batch()
     if (tag[i2] < tag[i1]) std::swap(i1, i2);
     const int type = bondlist[n][2];
     const double *hist = bondstore[n];
-    if (type > 0 && hist[H_L] < 0.0) break_bond(n);    // broken before a restart
-    if (bondlist[n][2] <= 0) {
+    if (type > 0 && hist[H_L] < 0.0)
+      error->one(FLERR,
+                 "Bond style timoshenko: beam {}-{} is marked broken in its history (a restart file "
+                 "of an older WOODBEAM version): not supported, start again from the data file",
+                 tag[i1], tag[i2]);
+    if (type <= 0) {
       batch.add(i1, i2, BeamReference{1.0, 1.0, 0.0, 1.0, 0.0}, BeamStiffness{0.0, 0.0, 0.0, 0.0});
       continue;
     }
@@ -331,9 +335,11 @@ void BondTimoshenko::build_batch()
 }
 
 /* ----------------------------------------------------------------------
-   turn bond n of the bondlist off: negative type in the atoms' bond arrays
-   (kept, so that broken beams stay in restart files and the history slots
-   keep their order), and 0 in the current bondlist
+   break bond n of the bondlist: remove the beam from the bond list of every
+   local atom that holds it (as BondBPM::process_broken: the last slot moves
+   into its place, with its history), so that restart and data files list the
+   intact beams only; the bondlist entry is off (type 0) until the next
+   reneighboring rebuilds the list from the atoms, its batch entry has no stiffness
 ------------------------------------------------------------------------- */
 
 void BondTimoshenko::break_bond(int n)
@@ -342,14 +348,16 @@ void BondTimoshenko::break_bond(int n)
   const int i1 = bondlist[n][0], i2 = bondlist[n][1];
   bondlist[n][2] = 0;
   if (n < batch.size()) batch.zero_stiffness(n);
-  double *hist = fix_bond_history->bondstore[n];
-  hist[H_L] = -std::fabs(hist[H_L]);
   const int ends[2][2] = {{i1, i2}, {i2, i1}};
   for (const auto &e : ends) {
     const int i = e[0], m = intact_slot(i, e[1]);
     if (m < 0) continue;
-    atom->bond_type[i][m] = -atom->bond_type[i][m];
-    fix_bond_history->update_atom_value(i, m, H_L, -std::fabs(fix_bond_history->get_atom_value(i, m, H_L)));
+    const int last = atom->num_bond[i] - 1;
+    atom->bond_type[i][m] = atom->bond_type[i][last];
+    atom->bond_atom[i][m] = atom->bond_atom[i][last];
+    fix_bond_history->shift_history(i, m, last);
+    fix_bond_history->delete_history(i, last);
+    atom->num_bond[i]--;
   }
 }
 
@@ -378,7 +386,7 @@ double BondTimoshenko::single(int type, double /*rsq*/, int i, int j, double &ff
   if (atom->tag[j] < atom->tag[i]) std::swap(i, j);
   double h[NHISTORY];
   for (int k = 0; k < NHISTORY; k++) h[k] = fix_bond_history->get_atom_value(owner, m, k);
-  if (h[H_L] <= 0.0) return 0.0;    // reference not stored yet (before the first run), or broken
+  if (h[H_L] <= 0.0) return 0.0;    // reference not stored yet (before the first run)
   const BeamReference ref = decode_reference(h);
   double **x = atom->x;
   double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = 0.0;
@@ -413,7 +421,7 @@ double BondTimoshenko::equilibrium_distance(int /*i*/)
         int j = atom->map(atom->bond_atom[i][m]);
         double r;
         if (fix_bond_history && fix_bond_history->stored_flag) {
-          r = std::fabs(fix_bond_history->get_atom_value(i, m, H_L));
+          r = fix_bond_history->get_atom_value(i, m, H_L);
         } else {
           if (j < 0) continue;
           double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = 0.0;
@@ -448,7 +456,7 @@ double BondTimoshenko::omega_max_sq(double inertia_factor)
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     const int i = bondlist[n][0], j = bondlist[n][1];
-    double L = stored ? std::fabs(bondstore[n][H_L]) : 0.0;
+    double L = stored ? bondstore[n][H_L] : 0.0;
     if (L <= 0.0) L = sqrt(pow(x[i][0] - x[j][0], 2) + pow(x[i][1] - x[j][1], 2));
     const BeamStiffness k = beam_stiffness(section[type], L);
     const double Ii = inertia_factor * rmass[i] * radius[i] * radius[i];

@@ -23,9 +23,8 @@ namespace LAMMPS_NS {
 class BondTimoshenko : public Bond {
  public:
   // per-bond history layout in fix BOND_HISTORY (atom i = lower tag): reference length
-  // and the end constants r of BeamReference. H_L < 0 marks a broken beam (|H_L| is its
-  // length): restart files store turned-off bonds with positive type, so the broken state
-  // is kept in the history and re-applied after a restart. H_L = 0: not stored yet.
+  // and the end constants r of BeamReference. H_L = 0: not stored yet. A broken beam is
+  // removed from the atoms' bond lists (break_bond), so it has no history.
   enum { H_L, H_RIC, H_RIS, H_RJC, H_RJS, NHISTORY };
 
   BondTimoshenko(class LAMMPS *);
@@ -47,7 +46,7 @@ class BondTimoshenko : public Bond {
   void request_break_check(const WoodBeam::BreakCheckRequest &req);
   // the intact beams that met a criterion in the last compute() asked to check
   const std::vector<WoodBeam::BreakCandidate> &break_candidates() const { return candidates; }
-  // turn bond n of the neighbor bondlist off for good (bond type -> negative)
+  // break bond n of the neighbor bondlist for good: removed from the atoms' bond lists
   void break_bond(int n);
   // global Gershgorin bound of omega_max^2 (needs rmass, radius; I = factor m r^2)
   double omega_max_sq(double inertia_factor);
@@ -75,7 +74,7 @@ class BondTimoshenko : public Bond {
   void collect_candidates();
   static constexpr int CHUNK = 256;    // beams per call of the SIMD loop
   void check_atom_style();
-  // reference geometry of a beam from its history values (any sign of H_L), of bondlist entry n
+  // reference geometry of a beam from its history values, of bondlist entry n
   static WoodBeam::BeamReference decode_reference(const double *h);
   WoodBeam::BeamReference reference(int n) const;
   // slot of atom a's bond list that holds the intact beam a-b (a local), or -1

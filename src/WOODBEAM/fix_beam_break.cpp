@@ -24,7 +24,7 @@ using namespace WoodBeam;
 
 FixBeamBreak::FixBeamBreak(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), m_weibull(0.0), eps0(0.0), seed(0), bond(nullptr), nrupture(0.0),
-    npeel(0.0), energy_released(0.0), thresh_stamp(-1), due(0), damage(nullptr), count(nullptr),
+    npeel(0.0), energy_released(0.0), thresh_stamp(-1), due(0), damage(nullptr), nbroken(nullptr), count(nullptr),
     maxcount(0)
 {
   int have_weibull = 0, peel = 0, crush = 0;
@@ -87,18 +87,23 @@ FixBeamBreak::FixBeamBreak(LAMMPS *_lmp, int narg, char **arg) :
   size_peratom_cols = 0;
   peratom_freq = 1;
   restart_global = 1;
-  comm_reverse = 2;
+  restart_peratom = 1;
+  comm_reverse = 3;
+  maxexchange = 2;
 
   FixBeamBreak::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
-  for (int i = 0; i < atom->nlocal; i++) damage[i] = 0.0;
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) damage[i] = nbroken[i] = 0.0;
   array_local = nullptr;
 }
 
 FixBeamBreak::~FixBeamBreak()
 {
   atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
   memory->destroy(damage);
+  memory->destroy(nbroken);
   memory->destroy(count);
   memory->destroy(array_local);
 }
@@ -119,10 +124,10 @@ void FixBeamBreak::init()
 
 void FixBeamBreak::setup(int /*vflag*/)
 {
-  update_damage();
+  update_damage(nullptr);
   // a group without breakable beams is an input error, not a silent no-op
   double nb = 0.0, nball = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) nb += count[i][1];
+  for (int i = 0; i < atom->nlocal; i++) nb += count[i][1] + count[i][2] + nbroken[i];
   MPI_Allreduce(&nb, &nball, 1, MPI_DOUBLE, MPI_SUM, world);
   if (nball == 0.0) error->all(FLERR, "Fix beam/break: group {} contains no beams", group->names[igroup]);
   refresh_local();
@@ -197,25 +202,35 @@ void FixBeamBreak::post_force(int /*vflag*/)
   nrupture += all[0];
   npeel += all[1];
   energy_released += all[2];
-  update_damage();
+  // the broken beams left the bond lists: LAMMPS' global count follows (thermo, files)
+  atom->nbonds -= (bigint) (all[0] + all[1]);
+  update_damage(&cand);
   refresh_local();
 }
 
 /* ----------------------------------------------------------------------
-   per-atom damage = broken / all beams of the node (beams inside the group)
+   per-atom damage = broken / all beams of the node (beams inside the group):
+   broken = the beams this fix broke (nbroken, with those of this step, fresh)
+   + beams turned off by other commands (negative type); all = broken + intact
 ------------------------------------------------------------------------- */
 
-void FixBeamBreak::update_damage()
+void FixBeamBreak::update_damage(const std::vector<BreakCandidate> *fresh)
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   if (nall > maxcount) {
     maxcount = atom->nmax;
     memory->destroy(count);
-    memory->create(count, maxcount, 2, "beam/break:count");
+    memory->create(count, maxcount, 3, "beam/break:count");
   }
-  for (int i = 0; i < nall; i++) count[i][0] = count[i][1] = 0.0;
+  for (int i = 0; i < nall; i++) count[i][0] = count[i][1] = count[i][2] = 0.0;
   int *mask = atom->mask;
   const int newton_bond = force->newton_bond;
+  // with newton_bond on a beam is in one rank's bondlist, one end may be a ghost;
+  // with it off every rank that owns an end broke it: count the local ends only
+  if (fresh)
+    for (const BreakCandidate &c : *fresh)
+      for (const int i : {c.i1, c.i2})
+        if (newton_bond || i < nlocal) count[i][0] += 1.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     for (int m = 0; m < atom->num_bond[i]; m++) {
@@ -223,37 +238,33 @@ void FixBeamBreak::update_damage()
       if (t == 0) continue;
       const int j = atom->map(atom->bond_atom[i][m]);
       if (j < 0 || !(mask[j] & groupbit)) continue;
-      const double broken = (t < 0) ? 1.0 : 0.0;
-      count[i][0] += broken;
-      count[i][1] += 1.0;
+      const int col = (t > 0) ? 1 : 2;
+      count[i][col] += 1.0;
       // with newton_bond on the beam is stored with one of its atoms only
-      if (newton_bond) {
-        count[j][0] += broken;
-        count[j][1] += 1.0;
-      }
+      if (newton_bond) count[j][col] += 1.0;
     }
   }
   if (newton_bond) comm->reverse_comm(this);
-  for (int i = 0; i < nlocal; i++) damage[i] = count[i][1] > 0.0 ? count[i][0] / count[i][1] : 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    nbroken[i] += count[i][0];
+    const double off = nbroken[i] + count[i][2], all = off + count[i][1];
+    damage[i] = all > 0.0 ? off / all : 0.0;
+  }
 }
 
 int FixBeamBreak::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
-  for (int i = first; i < first + n; i++) {
-    buf[m++] = count[i][0];
-    buf[m++] = count[i][1];
-  }
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < 3; k++) buf[m++] = count[i][k];
   return m;
 }
 
 void FixBeamBreak::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
-  for (int i = 0; i < n; i++) {
-    count[list[i]][0] += buf[m++];
-    count[list[i]][1] += buf[m++];
-  }
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < 3; k++) count[list[i]][k] += buf[m++];
 }
 
 /* ----------------------------------------------------------------------
@@ -327,28 +338,61 @@ void FixBeamBreak::restart(char *buf)
 void FixBeamBreak::grow_arrays(int nmax)
 {
   memory->grow(damage, nmax, "beam/break:damage");
+  memory->grow(nbroken, nmax, "beam/break:nbroken");
   vector_atom = damage;
 }
 
 void FixBeamBreak::copy_arrays(int i, int j, int /*delflag*/)
 {
   damage[j] = damage[i];
+  nbroken[j] = nbroken[i];
 }
 
 int FixBeamBreak::pack_exchange(int i, double *buf)
 {
   buf[0] = damage[i];
-  return 1;
+  buf[1] = nbroken[i];
+  return 2;
 }
 
 int FixBeamBreak::unpack_exchange(int nlocal, double *buf)
 {
   damage[nlocal] = buf[0];
-  return 1;
+  nbroken[nlocal] = buf[1];
+  return 2;
+}
+
+/* ----------------------------------------------------------------------
+   per-atom restart data: the node's broken beams (damage follows in setup)
+------------------------------------------------------------------------- */
+
+int FixBeamBreak::pack_restart(int i, double *buf)
+{
+  buf[0] = 2;    // this fix's size in the atom's restart data, itself included
+  buf[1] = nbroken[i];
+  return 2;
+}
+
+void FixBeamBreak::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  nbroken[nlocal] = extra[nlocal][m + 1];
+}
+
+int FixBeamBreak::size_restart(int /*nlocal*/)
+{
+  return 2;
+}
+
+int FixBeamBreak::maxsize_restart()
+{
+  return 2;
 }
 
 double FixBeamBreak::memory_usage()
 {
-  return (double) atom->nmax * sizeof(double) + (double) maxcount * 2 * sizeof(double) +
+  return (double) atom->nmax * 2 * sizeof(double) + (double) maxcount * 3 * sizeof(double) +
       (double) events.capacity() * sizeof(double) + (double) inv_eps.capacity() * sizeof(double);
 }

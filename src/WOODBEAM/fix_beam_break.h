@@ -40,6 +40,10 @@ class FixBeamBreak : public Fix {
   void copy_arrays(int, int, int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
@@ -66,11 +70,16 @@ class FixBeamBreak : public Fix {
   // per-event records detected on this rank (cumulative), NCOLS values each
   std::vector<double> events;
   double *damage;       // per-atom fraction of broken beams
-  double **count;       // scratch: [broken, total] per atom for the reverse comm
+  // per atom: beams of the node this fix broke. A broken beam leaves the atoms' bond
+  // lists (BondTimoshenko::break_bond), so the fix keeps the count (migrates with the
+  // atom, per-atom restart data)
+  double *nbroken;
+  // scratch per atom for the reverse comm: [broken in this step, intact, turned off]
+  double **count;
   int maxcount;
 
   void build_thresholds();
-  void update_damage();
+  void update_damage(const std::vector<WoodBeam::BreakCandidate> *fresh);
   void refresh_local();
 };
 

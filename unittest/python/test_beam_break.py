@@ -324,8 +324,8 @@ def test_requires_timoshenko(lmp):
 
 
 def test_write_data_of_a_damaged_specimen(lmp):
-    """write_data writes turned-off bonds as intact ones (LAMMPS); the documented recipe,
-    delete_bonds ... stats remove right before write_data, leaves the broken beams out."""
+    """A broken beam leaves the atoms' bond lists: write_data lists the intact beams
+    only (delete_bonds ... remove, once the recipe, changes nothing)."""
     write_two(lmp.dir)
     script = head() + f"""
 fix mv a2 move linear 1.0 0.0 0.0
@@ -339,8 +339,8 @@ write_data damaged.data
     def nbonds(name):
         line = next(l for l in (lmp.dir / name).read_text().splitlines() if l.strip().endswith(" bonds"))
         return int(line.split()[0])
-    assert nbonds("plain.data") == 2     # the LAMMPS behaviour the doc warns about
-    assert nbonds("damaged.data") == 1   # beam 1-2 broke, beam 1-3 is intact
+    assert nbonds("plain.data") == 1     # beam 1-2 broke, beam 1-3 is intact
+    assert nbonds("damaged.data") == 1
 
 
 # --- beams within round-off of a threshold -----------------------------------------
