@@ -183,7 +183,7 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, thermo=1000, dump_e
     Deck variables ghost and newton_bond as in the examples."""
     lp = spec.get("loading_points")
     periodic = spec["box"].get("periodic", False)
-    v = dict(preset="bench", spec=Path(data).stem, nsteps_max=steps, chunk=steps, run_post="yes", final="no",
+    v = dict(preset="bench", common=TENSION.parent, spec=Path(data).stem, nsteps_max=steps, chunk=steps, run_post="yes", final="no",
              dump_every=dump_every or steps, ghost=ghost, newton_bond=newton_bond, brk_every=brk_nevery)
     if periodic:
         v["boundary"] = '"p p p"'
