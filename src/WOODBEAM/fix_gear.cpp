@@ -101,7 +101,7 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gstate(nullptr), gflag(nullptr), inertia(0.5), check_every(100),
     start_mode(START_ZERO), omega_max_user(0.0), omega_max(0.0), dtcrit(0.0),
     omega_source("none"), ftm2v(1.0), damp_flag(0), gamma_t(0.0), gamma_r(0.0),
-    damp_group(nullptr), damp_groupbit(0), flag2d(0), rotation_exact(0)
+    damp_group(nullptr), damp_groupbit(0), flag2d(0), rotation_exact(1)
 {
   if (domain->dimension != 2)
     error->all(FLERR, "Fix gear requires a 2d simulation (dimension 2), this one is {}d",

@@ -1,7 +1,7 @@
 """dump beam (WOODBEAM) writes the intact-beam rows of dump local of compute bond/local +
 compute property/local (the former per-beam dump of the decks), with one copy of the
-data in memory: the same lines (column header aside; broken beams, which bond/local
-lists with zero state, left out) on 1 and 2 ranks, newton_bond on and off; exact integer
+data in memory: the same lines (column header aside; broken beams have left the bond
+lists, so neither lists them) on 1 and 2 ranks, newton_bond on and off; exact integer
 atom IDs; clear errors. Also on 4 ranks (oversubscribed: atom migration between 4 subdomains)."""
 import re
 import sys
@@ -53,18 +53,16 @@ def test_same_rows_as_bond_local(tmp_path, np, newton):
         assert len(types) == len(b) - 9 > 0
         assert read_dump(outs["beam"] / name, last=True).columns == COLS.split()
         assert read_dump(outs["local"] / name, last=True).columns[0] == "c_bat[1]"
-        intact = [l for l, t in zip(b[9:], types) if t > 0]
-        assert a[9:] == intact, name
-        # step, count and box alike (the label word of the count line may differ)
-        assert a[:2] == b[:2] and a[4:8] == b[4:8] and int(a[3]) == len(intact)
+        # broken beams leave the bond lists (fix beam/break removes them): both dumps
+        # list the intact beams only, the same rows
+        assert all(t > 0 for t in types), "a broken beam is still in the bond list"
+        assert a[9:] == b[9:], name
+        # step, count and box alike (the label word of the count line differs)
+        assert a[:2] == b[:2] and a[4:8] == b[4:8] and int(a[3]) == len(b) - 9
         assert a[2] == "ITEM: NUMBER OF BONDS" and b[2] == "ITEM: NUMBER OF ENTRIES"
-        # the broken beams bond/local lists have zero state
-        assert all(l.split()[2:] == ["0"] * 4 for l, t in zip(b[9:], types) if t < 0)
-        broken = max(broken, sum(1 for t in types if t < 0))
-        # step 0: bond/local lists every lattice beam (later it leaves out a broken beam
-        # whose atoms flew apart beyond the ghost cutoff: no partner atom on the rank)
         walls = js["counts"]["bonds"] - js["loading_points"]["ties"]["left"] - js["loading_points"]["ties"]["right"]
         assert len(types) == walls if name == "beams.0.dump" else len(types) <= walls
+        broken = max(broken, walls - len(types))
     assert broken > 5, "no broken beam in the dumps: the test does not exercise them"
 
 

@@ -111,7 +111,7 @@ def test_decks_use_the_shared_crack_header():
     assert words[2::3] == ["colname"] * 14 and [named[i] for i in range(1, 15)] == CRACK_COLUMNS
     for deck in (REPO / "examples" / "common" / "tension.lmp", REPO / "examples" / "nail" / "in.nail"):
         text = deck.read_text()
-        assert "include ../common/crack_columns.lmp" in text, deck
+        assert "include ${common}/crack_columns.lmp" in text, deck
         assert re.search(r"^dump_modify cracks .*\$\{crack_header\}", text, re.M), deck
         assert re.search(r"^write_dump all local \S*cracks\.final\.dump f_brk\[\*\] modify \$\{crack_header\}",
                          text, re.M), deck
@@ -125,13 +125,10 @@ def test_beam_and_crack_dumps_open_in_ovito(tmp_path):
                           workdir=tmp_path)
     out = tmp_path / "out"
     out.mkdir()
-    include = REPO / "examples" / "common" / "crack_columns.lmp"
-    # pulled fast so that beams break within the run
-    deck = C.scene_deck(data, js, 2000, thermo=1000, dump_every=1000, outdir=out.name, dump_buffer_no=False)
-    deck = deck.replace("velocity right set 0.2", "velocity right set 20.0")
-    deck = deck.replace(f"dump cracks all local 1000 {out.name}/cracks.*.dump f_brk[*]",
-                        f"dump cracks all local 1000 {out.name}/cracks.*.dump f_brk[*]\n"
-                        f"include {include}\ndump_modify cracks ${{crack_header}}")
+    # the examples' scene (tension.lmp dumps the cracks with the shared header), pulled
+    # fast so that beams break within the run; the final files written here
+    deck = C.scene_deck(data, js, 2000, thermo=1000, dump_every=1000, dump_buffer_no=False,
+                        var=dict(vel=20.0, t_ramp=0.001))
     deck += f"\nwrite_dump all local {out.name}/cracks.final.dump f_brk[*] modify ${{crack_header}}\n"
     deck += f"write_dump lattice beam {out.name}/beams.final.dump atom1 atom2 type energy N\n"
     assert "crack_header" in deck

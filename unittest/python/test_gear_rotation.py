@@ -1,4 +1,4 @@
-"""fix gear `rotation series` (default: the quaternion turned by the small increment of
+"""fix gear `rotation series` (the quaternion turned by the small increment of
 theta, no cos/sin per atom-step) against `rotation exact` (derived from cos, sin of
 theta at every update, the former behaviour): the same trajectories to round-off on a
 vibrating, drifting Timoshenko honeycomb over 2500 steps (1e-11 of the size) (across the exact resyncs of
