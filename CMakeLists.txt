@@ -1,8 +1,10 @@
 # WOODBEAM: a LAMMPS package for 2D Timoshenko beam lattices of wood.
 #
 # This top-level project
-#  1. finds a LAMMPS 4Feb2025 source tree (LAMMPS_SOURCE_DIR) or fetches Debian's
-#     source package into a cache outside the checkout (cmake/fetch_lammps.sh),
+#  1. finds a LAMMPS source tree (LAMMPS_SOURCE_DIR) or fetches Debian's source package
+#     of the version WOODBEAM_LAMMPS_VERSION selects into a cache outside the checkout
+#     (cmake/fetch_lammps.sh); the supported versions are listed in
+#     cmake/Modules/Packages/WOODBEAM.cmake,
 #  2. builds LAMMPS with src/WOODBEAM as a regular package (through a symlink
 #     overlay, cmake/make_overlay.sh) in a cache dir keyed by version and options,
 #     so clean clones reuse it and an edit of one WOODBEAM file rebuilds that file,
@@ -17,7 +19,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-set(LAMMPS_SOURCE_DIR "" CACHE PATH "Existing LAMMPS 4Feb2025 source tree (nothing is downloaded)")
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "Existing LAMMPS source tree, 4Feb2025 or 4Jul2026 (nothing is downloaded)")
+set(WOODBEAM_LAMMPS_VERSION "" CACHE STRING
+    "LAMMPS version to download and build: 4Feb2025 (the default, Debian stable's) or 4Jul2026 (Debian sid's); with LAMMPS_SOURCE_DIR: that tree's")
+set(WOODBEAM_VERSION_FUNCTION_ONLY ON)
+include(${CMAKE_SOURCE_DIR}/cmake/Modules/Packages/WOODBEAM.cmake)
+unset(WOODBEAM_VERSION_FUNCTION_ONLY)
 if(DEFINED ENV{WOODBEAM_CACHE})
   set(_cache_default "$ENV{WOODBEAM_CACHE}")
 else()
@@ -27,6 +34,8 @@ set(WOODBEAM_CACHE_DIR "${_cache_default}" CACHE PATH "Cache for the LAMMPS sour
 set(WOODBEAM_LAMMPS_PACKAGES "MOLECULE;BPM;PLUGIN;EXTRA-FIX;GRANULAR" CACHE STRING
     "LAMMPS packages built besides WOODBEAM")
 option(WOODBEAM_BUILD_TESTS "Build the C++ unit tests" ON)
+set(WOODBEAM_REFERENCE_BUILD "" CACHE PATH
+    "Build dir of WOODBEAM on the other LAMMPS version, for the test that compares their results")
 option(WOODBEAM_PLUGIN_ONLY "Only build woodbeamplugin.so against LAMMPS_SOURCE_DIR's headers (no LAMMPS build, no tests)" OFF)
 
 find_package(MPI COMPONENTS CXX)
@@ -36,10 +45,19 @@ endif()
 find_package(Python3 COMPONENTS Interpreter)
 
 # ---- 1. LAMMPS source -------------------------------------------------------
+if(WOODBEAM_LAMMPS_VERSION AND NOT WOODBEAM_LAMMPS_VERSION IN_LIST WOODBEAM_LAMMPS_VERSIONS)
+  string(REPLACE ";" " or " _known "${WOODBEAM_LAMMPS_VERSIONS}")
+  message(FATAL_ERROR "WOODBEAM: WOODBEAM_LAMMPS_VERSION=${WOODBEAM_LAMMPS_VERSION} is not supported: choose ${_known}")
+endif()
 if(LAMMPS_SOURCE_DIR)
   get_filename_component(LMP_ROOT "${LAMMPS_SOURCE_DIR}" ABSOLUTE)
 else()
-  execute_process(COMMAND bash ${CMAKE_SOURCE_DIR}/cmake/fetch_lammps.sh ${WOODBEAM_CACHE_DIR}
+  if(NOT WOODBEAM_LAMMPS_VERSION)
+    list(GET WOODBEAM_LAMMPS_VERSIONS 0 _fetch)
+  else()
+    set(_fetch ${WOODBEAM_LAMMPS_VERSION})
+  endif()
+  execute_process(COMMAND bash ${CMAKE_SOURCE_DIR}/cmake/fetch_lammps.sh ${WOODBEAM_CACHE_DIR} ${_fetch}
     OUTPUT_VARIABLE LMP_ROOT ERROR_VARIABLE _err RESULT_VARIABLE _rc OUTPUT_STRIP_TRAILING_WHITESPACE)
   if(_rc)
     message(FATAL_ERROR "${_err}")
@@ -47,20 +65,22 @@ else()
 endif()
 if(NOT EXISTS "${LMP_ROOT}/src/version.h" OR NOT EXISTS "${LMP_ROOT}/cmake/CMakeLists.txt")
   message(FATAL_ERROR "WOODBEAM: LAMMPS_SOURCE_DIR=${LMP_ROOT} is not a LAMMPS source tree "
-    "(no src/version.h or cmake/CMakeLists.txt): point it at the top of a LAMMPS 4Feb2025 tree, or unset it to download one")
+    "(no src/version.h or cmake/CMakeLists.txt): point it at the top of a LAMMPS 4Feb2025 or 4Jul2026 tree, or unset it to download one")
 endif()
-file(STRINGS "${LMP_ROOT}/src/version.h" _ver REGEX "LAMMPS_VERSION")
-if(NOT _ver MATCHES "4 Feb 2025")
-  message(FATAL_ERROR "WOODBEAM: ${LMP_ROOT} is LAMMPS '${_ver}', but WOODBEAM needs LAMMPS 4 Feb 2025")
+woodbeam_lammps_version(${LMP_ROOT}/src/version.h LMP_VERSION LMP_VERSION_NUMBER)
+if(WOODBEAM_LAMMPS_VERSION AND NOT WOODBEAM_LAMMPS_VERSION STREQUAL LMP_VERSION)
+  message(FATAL_ERROR "WOODBEAM: WOODBEAM_LAMMPS_VERSION=${WOODBEAM_LAMMPS_VERSION}, but LAMMPS_SOURCE_DIR=${LMP_ROOT} is LAMMPS ${LMP_VERSION}: "
+    "unset one of them")
 endif()
+message(STATUS "WOODBEAM: LAMMPS ${LMP_VERSION}")
 
 if(NOT WOODBEAM_PLUGIN_ONLY)
 # ---- 2. LAMMPS build, cached outside the checkout ---------------------------
-set(_opts "20250204;${LMP_ROOT};${WOODBEAM_LAMMPS_PACKAGES};${CMAKE_BUILD_TYPE};${CMAKE_CXX_COMPILER_ID};${CMAKE_CXX_COMPILER_VERSION}")
+set(_opts "${LMP_VERSION_NUMBER};${LMP_ROOT};${WOODBEAM_LAMMPS_PACKAGES};${CMAKE_BUILD_TYPE};${CMAKE_CXX_COMPILER_ID};${CMAKE_CXX_COMPILER_VERSION}")
 string(SHA1 _key "${_opts}")
 string(SUBSTRING "${_key}" 0 12 _key)
-set(LMP_OVERLAY "${WOODBEAM_CACHE_DIR}/lammps-20250204-${_key}/tree")
-set(LMP_BUILD "${WOODBEAM_CACHE_DIR}/lammps-20250204-${_key}/build")
+set(LMP_OVERLAY "${WOODBEAM_CACHE_DIR}/lammps-${LMP_VERSION_NUMBER}-${_key}/tree")
+set(LMP_BUILD "${WOODBEAM_CACHE_DIR}/lammps-${LMP_VERSION_NUMBER}-${_key}/build")
 execute_process(COMMAND bash ${CMAKE_SOURCE_DIR}/cmake/make_overlay.sh ${LMP_ROOT} ${LMP_OVERLAY}
   ${CMAKE_SOURCE_DIR}/src/WOODBEAM RESULT_VARIABLE _rc ERROR_VARIABLE _err)
 if(_rc)
@@ -102,7 +122,7 @@ ProcessorCount(NPROC)
 find_program(FLOCK flock)
 if(FLOCK)
   # one build at a time in the shared cache (several checkouts may use it)
-  set(_lock ${FLOCK} ${WOODBEAM_CACHE_DIR}/lammps-20250204-${_key}/build.lock)
+  set(_lock ${FLOCK} ${WOODBEAM_CACHE_DIR}/lammps-${LMP_VERSION_NUMBER}-${_key}/build.lock)
 endif()
 add_custom_target(lammps ALL
   COMMAND ${_lock} bash ${CMAKE_SOURCE_DIR}/cmake/build_cached_lammps.sh ${LMP_OVERLAY} ${LMP_BUILD}
@@ -113,22 +133,32 @@ add_custom_target(lammps ALL
   COMMAND ${CMAKE_COMMAND} -E create_symlink ${LMP_BUILD}/lmp ${CMAKE_BINARY_DIR}/lmp
   COMMENT "Building LAMMPS with WOODBEAM in ${LMP_BUILD}"
   USES_TERMINAL)
-file(WRITE ${CMAKE_BINARY_DIR}/woodbeam-env.sh
-  "# source this file: puts WOODBEAM's lmp and LAMMPS python module on the paths\n"
+# this build's paths: for the user's shell (woodbeam-env.sh) and for every ctest test
+# (whatever another build's woodbeam-env.sh set in the shell that runs ctest)
+set(WOODBEAM_TEST_ENV WOODBEAM_LMP=${LMP_BUILD}/lmp WOODBEAM_PLUGIN=${CMAKE_BINARY_DIR}/woodbeamplugin.so
+  WOODBEAM_LAMMPS_VERSION=${LMP_VERSION} WOODBEAM_LAMMPS_SOURCE=${LMP_ROOT}
+  WOODBEAM_CACHE_DIR=${WOODBEAM_CACHE_DIR})
+# (not for the shell: the reference build is the test suite's)
+set(_test_only WOODBEAM_REFERENCE_BUILD=${WOODBEAM_REFERENCE_BUILD} PYTHONPATH=${LMP_BUILD}/python)
+set(_env "# source this file: puts WOODBEAM's lmp and LAMMPS python module on the paths\n"
   "export PATH=${LMP_BUILD}:$PATH\n"
-  "export PYTHONPATH=${LMP_BUILD}/python\${PYTHONPATH:+:\$PYTHONPATH}\n"
-  "export WOODBEAM_LMP=${LMP_BUILD}/lmp\n"
-  "export WOODBEAM_PLUGIN=${CMAKE_BINARY_DIR}/woodbeamplugin.so\n")
+  "export PYTHONPATH=${LMP_BUILD}/python\${PYTHONPATH:+:\$PYTHONPATH}\n")
+foreach(_v ${WOODBEAM_TEST_ENV})
+  string(APPEND _env "export ${_v}\n")
+endforeach()
+list(APPEND WOODBEAM_TEST_ENV ${_test_only})
+file(WRITE ${CMAKE_BINARY_DIR}/woodbeam-env.sh ${_env})
 
 endif()
 
 # ---- 3. the same sources as a LAMMPS plugin ----------------------------------
 file(GLOB WOODBEAM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/WOODBEAM/*.cpp)
 add_library(woodbeamplugin MODULE plugin/woodbeamplugin.cpp ${WOODBEAM_SOURCES})
-# the SIMD beam loop vectorises only without errno semantics (see beam_batch.cpp)
+# the SIMD beam loop vectorises only without errno semantics (as in WOODBEAM.cmake)
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/WOODBEAM/beam_batch.cpp PROPERTIES
   COMPILE_OPTIONS "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fopenmp-simd>")
 target_include_directories(woodbeamplugin PRIVATE ${LMP_ROOT}/src ${CMAKE_SOURCE_DIR}/src/WOODBEAM)
+target_compile_definitions(woodbeamplugin PRIVATE WOODBEAM_LAMMPS_VERSION_NUMBER=${LMP_VERSION_NUMBER})
 target_link_libraries(woodbeamplugin PRIVATE MPI::MPI_CXX)
 set_target_properties(woodbeamplugin PROPERTIES PREFIX "" SUFFIX ".so")
 if(WOODBEAM_PLUGIN_ONLY)

@@ -13,19 +13,14 @@ for e in "$SRC"/*; do
 done
 for e in "$SRC"/src/*; do ln -sfn "$e" "$OVL/src/$(basename "$e")"; done
 ln -sfn "$WB" "$OVL/src/WOODBEAM"
-# cmake/ is copied (small) so that its CMakeLists.txt can list the package
-# (the stamp holds the overlay version: bump it when the additions below change)
-OVERLAY_VERSION=2
+# cmake/ is copied (small) so that its CMakeLists.txt can list the package, as in a
+# user's tree (install_in_lammps.sh); the stamp holds the overlay version: bump it when
+# the additions change
+OVERLAY_VERSION=3
 if [ "$(cat "$OVL/cmake/.woodbeam-stamp" 2>/dev/null)" != "$OVERLAY_VERSION" ] || [ "$SRC/cmake/CMakeLists.txt" -nt "$OVL/cmake/.woodbeam-stamp" ]; then
   rm -rf "$OVL/cmake.tmp"; cp -r "$SRC/cmake" "$OVL/cmake.tmp"
-  sed -i 's/^  BPM$/  BPM\n  WOODBEAM/' "$OVL/cmake.tmp/CMakeLists.txt"
-  grep -q '^  WOODBEAM$' "$OVL/cmake.tmp/CMakeLists.txt" || die "could not add WOODBEAM to STANDARD_PACKAGES in $SRC/cmake/CMakeLists.txt (unexpected LAMMPS version?)"
-  # the beam loop (src/WOODBEAM/beam_batch.cpp) vectorises only without errno semantics
-  cat >> "$OVL/cmake.tmp/CMakeLists.txt" <<'CMAKE'
-
-# WOODBEAM (added by make_overlay.sh): the SIMD beam loop needs sqrt without errno
-set_source_files_properties(${LAMMPS_SOURCE_DIR}/WOODBEAM/beam_batch.cpp PROPERTIES
-  COMPILE_OPTIONS "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fopenmp-simd>")
-CMAKE
+  bash "$(dirname "$0")/install_in_lammps.sh" --cmake "$OVL/cmake.tmp"
   rm -rf "$OVL/cmake"; mv "$OVL/cmake.tmp" "$OVL/cmake"; echo "$OVERLAY_VERSION" > "$OVL/cmake/.woodbeam-stamp"
 fi
+# the package's cmake module may have changed since (copied when it differs)
+bash "$(dirname "$0")/install_in_lammps.sh" --cmake "$OVL/cmake"

@@ -1,20 +1,15 @@
 // WOODBEAM as a LAMMPS plugin: `plugin load woodbeamplugin.so` registers the
-// same styles that a LAMMPS built with the WOODBEAM package has built in.
+// same styles that a LAMMPS built with the WOODBEAM package has built in, except
+// dump beam: neither LAMMPS 4Feb2025 nor 4Jul2026 loads dump styles from plugins
+// (their PLUGIN/plugin.cpp knows pair ... command, and 4Jul2026 run and min, no dump).
 #include "lammpsplugin.h"
 #include "version.h"
 
 #include <cstring>
 
 #include "bond_timoshenko.h"
-#include "fix.h"
-#if __has_include("fix_gear.h")
-#include "fix_gear.h"
-#define WB_HAVE_GEAR
-#endif
-#if __has_include("fix_beam_break.h")
 #include "fix_beam_break.h"
-#define WB_HAVE_BREAK
-#endif
+#include "fix_gear.h"
 
 using namespace LAMMPS_NS;
 
@@ -45,10 +40,6 @@ static void reg(void *lmp, void *handle, void *regfunc, const char *style, const
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
   reg(lmp, handle, regfunc, "bond", "timoshenko", (void *) &bond_creator<BondTimoshenko>);
-#ifdef WB_HAVE_GEAR
   reg(lmp, handle, regfunc, "fix", "gear", (void *) &fix_creator<FixGear>);
-#endif
-#ifdef WB_HAVE_BREAK
   reg(lmp, handle, regfunc, "fix", "beam/break", (void *) &fix_creator<FixBeamBreak>);
-#endif
 }

@@ -26,5 +26,9 @@ foreach(_src ${_py_tests})
     COMMAND ${WOODBEAM_PYTHON} -m pytest -q -p no:cacheprovider ${_src}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(py.${_name} PROPERTIES
-    ENVIRONMENT "WOODBEAM_BUILD=${CMAKE_BINARY_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+    ENVIRONMENT "WOODBEAM_BUILD=${CMAKE_BINARY_DIR};${WOODBEAM_TEST_ENV};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
+# the in-tree test may build LAMMPS twice (cmake/build_in_tree.sh; cached afterwards)
+if(TEST py.test_in_tree)
+  set_tests_properties(py.test_in_tree PROPERTIES TIMEOUT 5400)
+endif()

@@ -14,6 +14,7 @@
 #include "modify.h"
 #include "neighbor.h"
 #include "special_release.h"
+#include "woodbeam_compat.h"
 
 #include <cmath>
 #include <cstring>
@@ -176,7 +177,7 @@ void BondTimoshenko::store_data()
       const int a = (tag[i] < tag[j]) ? i : j;
       const int b = (a == i) ? j : i;
       double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1], dz = 0.0;
-      domain->minimum_image(dx, dy, dz);
+      WoodbeamCompat::minimum_image(domain, FLERR, dx, dy, dz);
       double ca, sa, cb, sb;
       quat_to_cs(quat[a], ca, sa);
       quat_to_cs(quat[b], cb, sb);
@@ -389,7 +390,7 @@ double BondTimoshenko::single(int type, double /*rsq*/, int i, int j, double &ff
   const BeamStiffness k = beam_stiffness(E[type], G[type], w[type], depth[type], ref.L);
   double **x = atom->x;
   double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = 0.0;
-  domain->minimum_image(dx, dy, dz);
+  WoodbeamCompat::minimum_image(domain, FLERR, dx, dy, dz);
   double ci, si, cj, sj;
   quat_to_cs(atom->quat[i], ci, si);
   quat_to_cs(atom->quat[j], cj, sj);
@@ -426,7 +427,7 @@ double BondTimoshenko::equilibrium_distance(int /*i*/)
         } else {
           if (j < 0) continue;
           double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = 0.0;
-          domain->minimum_image(dx, dy, dz);
+          WoodbeamCompat::minimum_image(domain, FLERR, dx, dy, dz);
           r = sqrt(dx * dx + dy * dy);
         }
         rmax = MAX(rmax, r);

@@ -21,6 +21,7 @@
 #include "force.h"
 #include "memory.h"
 #include "update.h"
+#include "woodbeam_compat.h"
 
 #include <cstring>
 
@@ -207,7 +208,7 @@ int DumpBeam::rows(bool fill)
       if (btype <= 0) continue;    // broken
       if (fill) {
         double dx = x[i1][0] - x[i2][0], dy = x[i1][1] - x[i2][1], dz = x[i1][2] - x[i2][2];
-        domain->minimum_image(dx, dy, dz);
+        WoodbeamCompat::minimum_image(domain, FLERR, dx, dy, dz);
         double fbond;
         const double energy = bond->single(btype, dx * dx + dy * dy + dz * dz, i1, i2, fbond);
         double *row = buf + (bigint) m * size_one;

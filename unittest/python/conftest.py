@@ -37,6 +37,16 @@ LMP = os.environ.get("WOODBEAM_LMP", shutil.which("lmp") or "lmp")
 MPIRUN = shutil.which("mpirun")
 
 
+def lmp_help(lmp=LMP):
+    """What ``lmp -h`` lists: {"packages": [...], "bond": [...], "fix": [...], "dump": [...], ...}."""
+    out = subprocess.run([str(lmp), "-h"], capture_output=True, text=True, check=True,
+                         stdin=subprocess.DEVNULL).stdout
+    listed = {"packages": out.split("Installed packages:")[1].split("\n\n")[1].split()}
+    for m in re.finditer(r"^\* (\w+) styles:?\s*\n(.*?)(?=^\* |\Z)", out, re.M | re.S):
+        listed[m.group(1).lower()] = m.group(2).split()
+    return listed
+
+
 def cache_owner(lmp=LMP):
     """The checkout whose WOODBEAM sources the cached LAMMPS build holds (the cache is
     shared by every checkout on the machine; cmake/claim_cache.sh), or None."""

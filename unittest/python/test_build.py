@@ -8,25 +8,22 @@ from pathlib import Path
 
 import pytest
 
-from conftest import LMP, REPO
+from conftest import REPO, lmp_help
 
 BUILD = Path(os.environ.get("WOODBEAM_BUILD", REPO / "build"))
 FETCH = REPO / "cmake" / "fetch_lammps.sh"
 STYLES = {"bond": ["timoshenko"], "fix": ["gear", "beam/break"]}
-
-
-def lmp_help():
-    return subprocess.run([LMP, "-h"], capture_output=True, text=True, check=True).stdout
+VERSION = os.environ.get("WOODBEAM_LAMMPS_VERSION", "4Feb2025")
+SOURCE = Path(os.environ.get("WOODBEAM_LAMMPS_SOURCE", "/nonexistent"))
+SUITES = {"4Feb2025": "trixie", "4Jul2026": "sid"}
 
 
 def test_lmp_lists_package_and_styles():
-    out = lmp_help()
-    pkgs = out.split("Installed packages:")[1].split("\n\n")[1]
-    assert "WOODBEAM" in pkgs.split()
-    bonds = out.split("* Bond styles:")[1].split("* ")[0].split()
-    fixes = out.split("* Fix styles")[1].split("* ")[0].split()
-    assert "timoshenko" in bonds
-    assert "gear" in fixes and "beam/break" in fixes
+    listed = lmp_help()
+    assert "WOODBEAM" in listed["packages"]
+    for style, names in dict(STYLES, dump=["beam"]).items():
+        for n in names:
+            assert n in listed[style], (style, n)
 
 
 def test_plugin_loads_into_the_same_lammps(lmp):
@@ -103,11 +100,13 @@ def test_wrong_lammps_source_dir_is_one_clear_message(tmp_path):
 
 
 def tarball():
-    t = Path(os.environ.get("WOODBEAM_CACHE", Path.home() / ".cache" / "woodbeam")) / "download" / \
-        "lammps_20250204+dfsg.1.orig.tar.xz"
-    if not t.exists():
+    """The Debian tarball this build's LAMMPS tree was unpacked from (cache/src/lammps-V ->
+    cache/download/lammps_V.orig.tar.*)."""
+    ver = SOURCE.name.removeprefix("lammps-")
+    found = sorted((SOURCE.parent.parent / "download").glob(f"lammps_{ver}.orig.tar.*"))
+    if not found:
         pytest.skip("no downloaded LAMMPS tarball in the cache (LAMMPS_SOURCE_DIR build)")
-    return t
+    return found[0]
 
 
 def test_checksum_mismatch_is_one_clear_message(tmp_path):
@@ -115,7 +114,7 @@ def test_checksum_mismatch_is_one_clear_message(tmp_path):
     (tmp_path / "download").mkdir()
     os.link(t, tmp_path / "download" / t.name)
     env = dict(os.environ, WOODBEAM_LAMMPS_SHA256="0" * 64)
-    p = subprocess.run(["bash", str(FETCH), str(tmp_path)], capture_output=True, text=True, env=env)
+    p = subprocess.run(["bash", str(FETCH), str(tmp_path), VERSION], capture_output=True, text=True, env=env)
     assert p.returncode != 0
     lines = p.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("WOODBEAM: checksum mismatch"), p.stderr
@@ -126,32 +125,61 @@ def test_good_tarball_unpacks_atomically(tmp_path):
     t = tarball()
     (tmp_path / "download").mkdir()
     os.link(t, tmp_path / "download" / t.name)
-    p = subprocess.run(["bash", str(FETCH), str(tmp_path)], capture_output=True, text=True, timeout=600)
+    p = subprocess.run(["bash", str(FETCH), str(tmp_path), VERSION], capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stderr
     root = Path(p.stdout.strip())
-    assert (root / "src" / "version.h").read_text().count("4 Feb 2025") == 1
+    assert (root / "src" / "version.h").read_text() == (SOURCE / "src" / "version.h").read_text()
     assert [d.name for d in (tmp_path / "src").iterdir()] == [root.name]   # no temp leftovers
 
 
-def test_missing_apt_source_is_one_clear_message(tmp_path):
+@pytest.mark.parametrize("version,suite", SUITES.items())
+def test_missing_apt_source_is_one_clear_message(tmp_path, version, suite):
     empty = tmp_path / "sources"
     empty.mkdir()
     env = dict(os.environ, WOODBEAM_APT_SOURCES=str(empty), WOODBEAM_NO_APT_SOURCE="1")
-    p = subprocess.run(["bash", str(FETCH), str(tmp_path / "cache")], capture_output=True, text=True, env=env)
+    p = subprocess.run(["bash", str(FETCH), str(tmp_path / "cache"), version], capture_output=True, text=True,
+                       env=env)
     assert p.returncode != 0
     lines = p.stderr.strip().splitlines()
-    assert len(lines) == 1 and "no 'deb-src ... trixie main' apt source" in lines[0], p.stderr
+    assert len(lines) == 1 and f"no 'deb-src ... {suite} main' apt source" in lines[0], p.stderr
+
+
+def _configure(tmp_path, *args):
+    p = subprocess.run(["cmake", "-S", str(REPO), "-B", str(tmp_path / "b"), *args],
+                       capture_output=True, text=True, timeout=300)
+    return p.returncode, " ".join(p.stderr.split())   # CMake wraps long messages
+
+
+def test_unsupported_lammps_version_is_one_clear_message(tmp_path):
+    rc, err = _configure(tmp_path, "-DWOODBEAM_LAMMPS_VERSION=22Jul2025")
+    assert rc != 0 and "WOODBEAM: WOODBEAM_LAMMPS_VERSION=22Jul2025 is not supported: choose 4Feb2025 or 4Jul2026" in err
+
+
+def test_source_tree_of_an_unsupported_version_is_one_clear_message(tmp_path):
+    tree = tmp_path / "lammps"
+    (tree / "src").mkdir(parents=True)
+    (tree / "cmake").mkdir()
+    (tree / "cmake" / "CMakeLists.txt").write_text("")
+    (tree / "src" / "version.h").write_text('#define LAMMPS_VERSION "22 Jul 2025"\n')
+    rc, err = _configure(tmp_path, f"-DLAMMPS_SOURCE_DIR={tree}")
+    assert rc != 0 and "WOODBEAM: this is LAMMPS 22 Jul 2025" in err
+    assert "WOODBEAM supports LAMMPS 4Feb2025 and 4Jul2026" in err
+
+
+def test_version_and_source_tree_that_disagree_is_one_clear_message(tmp_path):
+    other = next(v for v in SUITES if v != VERSION)
+    rc, err = _configure(tmp_path, f"-DLAMMPS_SOURCE_DIR={SOURCE}", f"-DWOODBEAM_LAMMPS_VERSION={other}")
+    assert rc != 0
+    assert f"WOODBEAM_LAMMPS_VERSION={other}, but LAMMPS_SOURCE_DIR={SOURCE} is LAMMPS {VERSION}" in err
 
 
 def test_plugin_only_build_against_an_existing_tree(tmp_path, lmp):
     """WOODBEAM_PLUGIN_ONLY: the plugin alone, against a LAMMPS tree's headers."""
-    src = Path(os.environ.get("WOODBEAM_CACHE", Path.home() / ".cache" / "woodbeam")) / "src" / \
-        "lammps-20250204+dfsg.1"
-    if not (src / "src" / "version.h").exists():
-        pytest.skip("no unpacked LAMMPS tree in the cache")
+    if not (SOURCE / "src" / "version.h").exists():
+        pytest.skip("no unpacked LAMMPS tree")
     b = tmp_path / "b"
     p = subprocess.run(["cmake", "-S", str(REPO), "-B", str(b), "-DWOODBEAM_PLUGIN_ONLY=on",
-                        f"-DLAMMPS_SOURCE_DIR={src}"], capture_output=True, text=True, timeout=300)
+                        f"-DLAMMPS_SOURCE_DIR={SOURCE}"], capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stderr
     p = subprocess.run(["cmake", "--build", str(b)], capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stdout[-2000:]

@@ -1,0 +1,46 @@
+# WOODBEAM package, for a LAMMPS source tree: copy this file to cmake/Modules/Packages/
+# and src/WOODBEAM to src/, list WOODBEAM in cmake/CMakeLists.txt (cmake/install_in_lammps.sh
+# does all three), then configure LAMMPS with -D PKG_WOODBEAM=on. LAMMPS' CMakeLists.txt
+# compiles the sources and registers the styles like any package's; this file adds what
+# WOODBEAM needs beyond that. The WOODBEAM project's own build includes it too.
+
+# the LAMMPS versions WOODBEAM is built and tested against (the one place of this list)
+set(WOODBEAM_LAMMPS_VERSIONS 4Feb2025 4Jul2026)
+
+# VERSION_H: a LAMMPS src/version.h. Sets NAME_VAR to the version as LAMMPS names it
+# (4Feb2025) and NUMBER_VAR to yyyymmdd; stops with one message for other versions.
+function(woodbeam_lammps_version version_h name_var number_var)
+  file(STRINGS "${version_h}" _line REGEX "define LAMMPS_VERSION ")
+  if(NOT _line MATCHES "\"([0-9]+) ([A-Z][a-z][a-z]) ([0-9][0-9][0-9][0-9])\"")
+    message(FATAL_ERROR "WOODBEAM: no LAMMPS version in ${version_h}")
+  endif()
+  set(_name "${CMAKE_MATCH_1}${CMAKE_MATCH_2}${CMAKE_MATCH_3}")
+  if(NOT _name IN_LIST WOODBEAM_LAMMPS_VERSIONS)
+    string(REPLACE ";" " and " _known "${WOODBEAM_LAMMPS_VERSIONS}")
+    message(FATAL_ERROR "WOODBEAM: this is LAMMPS ${CMAKE_MATCH_1} ${CMAKE_MATCH_2} ${CMAKE_MATCH_3} "
+      "(${version_h}); WOODBEAM supports LAMMPS ${_known}")
+  endif()
+  set(_months x Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
+  list(FIND _months "${CMAKE_MATCH_2}" _m)
+  math(EXPR _number "${CMAKE_MATCH_3} * 10000 + ${_m} * 100 + ${CMAKE_MATCH_1}")
+  set(${name_var} "${_name}" PARENT_SCOPE)
+  set(${number_var} "${_number}" PARENT_SCOPE)
+endfunction()
+
+if(WOODBEAM_VERSION_FUNCTION_ONLY)
+  return()
+endif()
+
+woodbeam_lammps_version(${LAMMPS_SOURCE_DIR}/version.h _wb_name _wb_number)
+message(STATUS "WOODBEAM package for LAMMPS ${_wb_name}")
+# atom_style bpm/sphere (every WOODBEAM deck) is BPM's
+pkg_depends(WOODBEAM BPM)
+
+file(GLOB _wb_sources CONFIGURE_DEPENDS ${LAMMPS_SOURCE_DIR}/WOODBEAM/[^.]*.cpp)
+# the compile-time guards of woodbeam_compat.h (WOODBEAM's sources only: the other
+# objects stay those of a LAMMPS without WOODBEAM, for ccache)
+set_property(SOURCE ${_wb_sources} APPEND PROPERTY COMPILE_DEFINITIONS
+  WOODBEAM_LAMMPS_VERSION_NUMBER=${_wb_number})
+# the SIMD beam loop vectorises only without errno semantics
+set_property(SOURCE ${LAMMPS_SOURCE_DIR}/WOODBEAM/beam_batch.cpp APPEND PROPERTY COMPILE_OPTIONS
+  "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fopenmp-simd>")
