@@ -18,7 +18,8 @@ die() { echo "WOODBEAM: $*" >&2; exit 1; }
 mkdir -p "$WORK" && WORK=$(cd "$WORK" && pwd)
 exec 9>"$WORK/lock" && flock 9          # one test at a time per cache (several checkouts)
 
-plain_key=$( { echo "$SRC"; sha256sum "$SRC/src/version.h" "$SRC/cmake/CMakeLists.txt" "$0"; } | sha256sum | cut -c1-16)
+# (contents only: the key must not depend on how this script was called)
+plain_key=$( { echo "$SRC"; cat "$SRC/src/version.h" "$SRC/cmake/CMakeLists.txt" "$0"; } | sha256sum | cut -c1-16)
 wb_key=$( { echo "$plain_key"; cd "$HERE/.." && find src/WOODBEAM cmake/install_in_lammps.sh \
   cmake/Modules/Packages/WOODBEAM.cmake -type f | LC_ALL=C sort | xargs sha256sum; } | sha256sum | cut -c1-16)
 

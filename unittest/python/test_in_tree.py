@@ -57,7 +57,8 @@ def test_in_tree_rt_breaks_like_the_project_build(builds, tmp_path):
 
 
 def _thermo_of_a_gear_run(lmp, cwd, first_lines=""):
-    """A honeycomb with one node displaced, integrated 300 steps by fix gear: the
+    """A honeycomb with one node displaced, integrated 300 steps by fix gear (dt well
+    below the critical estimate it prints, 0.067): the
     thermo table (step, bond energy, pressure components) at full precision."""
     cwd.mkdir()
     lat = bl.honeycomb(4, 3, 10.0, h=15.0, theta_deg=20.0)
@@ -65,7 +66,7 @@ def _thermo_of_a_gear_run(lmp, cwd, first_lines=""):
     box = (p[:, 0].min() - 20, p[:, 0].max() + 20, p[:, 1].min() - 20, p[:, 1].max() + 20)
     bl.write_data(cwd / "data.lat", p, lat["bonds"], box, diameter=2.5)
     (cwd / "in.gear").write_text(first_lines + bl.header(cwd / "data.lat", "1 1000.0 2.0 1.5", boundary="s s p") +
-                                 "group one id 1\ndisplace_atoms one move 0.4 -0.3 0.0\n"
+                                 "timestep 0.01\ngroup one id 1\ndisplace_atoms one move 0.4 -0.3 0.0\n"
                                  "fix 1 all gear\nthermo 50\nrun 300\n")
     out = subprocess.run([str(lmp), "-in", "in.gear", "-log", "none"], cwd=cwd, capture_output=True, text=True,
                          timeout=300, stdin=subprocess.DEVNULL)
