@@ -102,8 +102,9 @@ class LmpResult:
                 blocks.append(cur)
                 continue
             if cur is not None:
-                # under mpirun a WARNING of another rank can land inside the block
-                if line.startswith("WARNING"):
+                # under mpirun a WARNING of another rank can land inside the block;
+                # LAMMPS 4Jul2026 adds a second line to many warnings (a URL)
+                if line.startswith("WARNING") or line.startswith("For more information see"):
                     continue
                 parts = line.split()
                 if len(parts) == len(cols):
