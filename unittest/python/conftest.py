@@ -37,6 +37,16 @@ LMP = os.environ.get("WOODBEAM_LMP", shutil.which("lmp") or "lmp")
 MPIRUN = shutil.which("mpirun")
 
 
+def lmp_help(lmp=LMP):
+    """What ``lmp -h`` lists: {"packages": [...], "bond": [...], "fix": [...], "dump": [...], ...}."""
+    out = subprocess.run([str(lmp), "-h"], capture_output=True, text=True, check=True,
+                         stdin=subprocess.DEVNULL).stdout
+    listed = {"packages": out.split("Installed packages:")[1].split("\n\n")[1].split()}
+    for m in re.finditer(r"^\* (\w+) styles:?\s*\n(.*?)(?=^\* |\Z)", out, re.M | re.S):
+        listed[m.group(1).lower()] = m.group(2).split()
+    return listed
+
+
 def cache_owner(lmp=LMP):
     """The checkout whose WOODBEAM sources the cached LAMMPS build holds (the cache is
     shared by every checkout on the machine; cmake/claim_cache.sh), or None."""
@@ -92,8 +102,9 @@ class LmpResult:
                 blocks.append(cur)
                 continue
             if cur is not None:
-                # under mpirun a WARNING of another rank can land inside the block
-                if line.startswith("WARNING"):
+                # under mpirun a WARNING of another rank can land inside the block;
+                # LAMMPS 4Jul2026 adds a second line to many warnings (a URL)
+                if line.startswith("WARNING") or line.startswith("For more information see"):
                     continue
                 parts = line.split()
                 if len(parts) == len(cols):
