@@ -6,10 +6,12 @@ Checks: the outputs exist; the load rises linearly before the first break; beams
 break; the specimen separates; the data file and the node dumps are read with an
 independent reader (MDAnalysis), the damage column lies in [0, 1].
 """
+import re
 import shutil
 import subprocess
 import sys
 import warnings
+from datetime import datetime
 from pathlib import Path
 
 import numpy as np
@@ -22,6 +24,13 @@ sys.path.insert(0, str(EX / "common"))
 import crack_metrics  # noqa: E402
 from woodspec import events as E  # noqa: E402
 from woodspec.lammps_io import read_data, read_dump  # noqa: E402
+
+
+def lammps_version_number():
+    """yyyymmdd of the LAMMPS under test, from the banner of `lmp -h` (not from the deck)."""
+    out = subprocess.run([LMP, "-h"], capture_output=True, text=True, check=True, stdin=subprocess.DEVNULL).stdout
+    day, month, year = re.search(r"Simulator - (\d{1,2}) (\w{3})\w* (\d{4})", out).groups()
+    return int(datetime.strptime(f"{day} {month} {year}", "%d %b %Y").strftime("%Y%m%d"))
 
 SMALL = "--length 0.8 --width 0.4 --notch-depth 0.1"
 TENSION = ["rt", "tr", "rt45"]
@@ -100,7 +109,7 @@ def _check_summary(d, text, spec, name):
     assert last in (d / "log.lammps").read_text().splitlines()
     s = json.loads((d / "out" / f"{spec}_summary.json").read_text())
     meta = json.loads((d / f"{spec}.json").read_text())
-    assert (s["spec"], s["seed"], s["lammps_version"]) == (spec, 4711, 20250204)
+    assert (s["spec"], s["seed"], s["lammps_version"]) == (spec, 4711, lammps_version_number())
     assert last.startswith(f"WOODBEAM: {name} ") and f"; out/{spec}_summary.json, {s['csv']}, plots " in last
     for f in [s["csv"], *s["plots"], *s["restart"]]:
         assert (d / f).is_file(), f
