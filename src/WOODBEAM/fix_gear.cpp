@@ -9,9 +9,10 @@
    Per-atom state: v = atom->v, omega_z = atom->omega[i][2], and in gstate
    the acceleration, jerk and snap of x, y and theta, plus theta itself
    (continuous, not wrapped). The quaternion follows theta after the predictor
-   (for the force computation) and after the corrector (for output), turned by
-   the increment of theta (planar_rotation.h), derived exactly every
-   QUAT_RESYNC_EVERY steps.
+   (for the force computation) and after the corrector (for output): derived
+   from theta with cos/sin (rotation exact, the default), or turned by the
+   increment of theta (rotation series, planar_rotation.h) and derived exactly
+   every QUAT_RESYNC_EVERY steps.
    Only owned atoms are touched: no ghost communication is needed beyond the
    atom style's own (comm_modify vel yes sends omega and quat to ghosts).
 ------------------------------------------------------------------------- */
