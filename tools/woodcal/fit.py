@@ -1,18 +1,29 @@
-"""Least squares on the log moduli residuals (scipy), sensitivities, the trade-off front."""
+"""Least squares on the log moduli residuals (scipy), sensitivities, the trade-off front.
+
+Bounds (BOUNDS, one place): the radial cell size profile within the paper's table
+(Wittel et al., cell wall table: radial size l_R 12-40 um); the tangential size
+(l_T = 30 um) is not fitted (Params.cell_size_um). E_c within 5-40 GPa (the table's
+transverse wall modulus is 10 GPa, the paper's choice 11 GPa, the wall along the fibre
+~35-40 GPa: a wider range would make E_c a free scale factor without a measured limit).
+theta (graded: with h/l fixed, the one T shape parameter s/h) 2-45 deg: convex cells
+with inclined walls neither flat nor steeper than the regular cell's; h/l (regular)
+0.5-4. The wall thickness is no parameter: it follows from the measured density (eq. 5)
+and the local cell, and is reported against the table's 1.6-5 um.
+"""
 import math
 
 import numpy as np
 
-from .model import KEYS, fit_params, ring_moduli, with_values
+from .model import KEYS, fit_params, ring_moduli, sizes_for_columns, with_values
 
-BOUNDS = dict(h_over_l=(0.5, 4.0), theta_deg=(2.0, 45.0), Ec=(1.0e6, 4.0e7), Gc=(2.0e5, 2.0e7),  # 1e3 Pa
-              d_early=(15.0, 80.0), d_late=(5.0, 30.0), size_ratio=(0.1, 1.0))
+TABLE_RADIAL_UM = (12.0, 40.0)      # Wittel et al., cell wall table, radial size l_R
+TABLE_WALL_UM = (1.6, 5.0)          # same table, wall thickness t (reported, not fitted)
+BOUNDS = dict(h_over_l=(0.5, 4.0), theta_deg=(2.0, 45.0), Ec=(5.0e6, 4.0e7),  # Ec: 1e3 Pa
+              d_early=TABLE_RADIAL_UM, d_late=TABLE_RADIAL_UM)
 
 
 def _values(p, names):
     def one(n):
-        if n == "Gc" and p.Gc is None:
-            return 0.5 * p.Ec
         return {"d_early": p.radial_size_um[0], "d_late": p.radial_size_um[1],
                 "size_ratio": p.radial_size_um[1] / p.radial_size_um[0]}.get(n, getattr(p, n, None))
     return np.array([one(n) for n in names], float)
@@ -23,11 +34,55 @@ def residuals(p, target, keys=KEYS):
     return np.array([math.log(m[k] / target[k]) for k in keys]), m
 
 
-def _fit(base, target, names, wts, n_columns):
+def _gaps_per_ring(base):
+    """r -> exact number of gaps of one ring for the size profile (1, r) (the quadrature
+    of graded.ring_columns, with eq. 5 evaluated once)."""
+    from woodspec.graded import RadialProfile
+    from woodspec.rings import RingFunction
+    ring = RingFunction(base.rho_min, base.ring_a, base.ring_b, base.ring_c)
+    x = np.linspace(0.0, 1.0, 20001)
+    f = 1.0 - RadialProfile(1.0, 0.0).size(ring, x)      # the profile's ring fraction
+    W = base.ring_width_mm * 1e3
+    return lambda r: W * np.trapz(2.0 / (1.0 + (r - 1.0) * f), x)
+
+
+def ratio_bounds(base, n_columns, sizes=TABLE_RADIAL_UM):
+    """Interval of the size ratio late/early (<= 1: latewood cells not larger) for which a
+    ring of n_columns gaps has both radial sizes within ``sizes``, or None. At fixed
+    column count d_early falls and d_late rises with the ratio (monotone), so each bound
+    is one root."""
+    from scipy.optimize import brentq
+    lo_um, hi_um = sizes
+    n_of = _gaps_per_ring(base)
+
+    def de(r):
+        return n_of(r) / n_columns
+
+    def dl(r):
+        return r * n_of(r) / n_columns
+    r_min, r_max = 1e-3, 1.0
+    if de(r_max) > hi_um or dl(r_max) < lo_um or de(r_min) < lo_um:
+        return None
+    lo = max(r_min if de(r_min) <= hi_um else brentq(lambda r: de(r) - hi_um, r_min, r_max, xtol=1e-13),
+             r_min if dl(r_min) >= lo_um else brentq(lambda r: dl(r) - lo_um, r_min, r_max, xtol=1e-13))
+    hi = r_max
+    if dl(r_max) > hi_um:
+        hi = brentq(lambda r: dl(r) - hi_um, r_min, r_max, xtol=1e-13)
+    if de(r_max) < lo_um:
+        hi = min(hi, brentq(lambda r: de(r) - lo_um, r_min, r_max, xtol=1e-13))
+    lo, hi = lo * (1 + 1e-9), hi * (1 - 1e-9)          # strictly inside after round-off
+    return (lo, hi) if lo < hi else None
+
+
+def _fit(base, target, names, wts, n_columns, x_start=None):
     from scipy.optimize import least_squares
-    lo = np.log([BOUNDS[n][0] for n in names])
-    hi = np.log([BOUNDS[n][1] for n in names])
-    x0 = np.clip(np.log(_values(base, names)), lo + 1e-9, hi - 1e-9)
+    bounds = dict(BOUNDS)
+    if n_columns is not None:
+        bounds["size_ratio"] = ratio_bounds(base, n_columns)
+    lo = np.log([bounds[n][0] for n in names])
+    hi = np.log([bounds[n][1] for n in names])
+    x0 = np.log(_values(base, names)) if x_start is None else x_start
+    x0 = np.clip(x0, lo + 1e-9 * (hi - lo), hi - 1e-9 * (hi - lo))
 
     def f(x):
         return wts * residuals(with_values(base, names, np.exp(x), n_columns), target)[0]
@@ -35,25 +90,50 @@ def _fit(base, target, names, wts, n_columns):
     return with_values(base, names, np.exp(res.x), n_columns), res
 
 
-def calibrate(base, target, names=None, weights=None, span=3):
-    """Fit the parameters ``names`` of Params ``base`` to the target moduli (MPa); graded:
-    theta, Ec and the size ratio late/early at each even column count within ``span``
-    steps of the start's, the best one kept. Returns (params, moduli, scipy result)."""
+def feasible_columns(base):
+    """Even column counts of one ring whose radial sizes can lie within the table."""
+    W = base.ring_width_mm * 1e3
+    lo_um, hi_um = TABLE_RADIAL_UM
+    Ns = range(2 * int(math.floor(W / hi_um)), 2 * int(math.ceil(W / lo_um)) + 1, 2)
+    return [N for N in Ns if N >= 4 and ratio_bounds(base, N) is not None]
+
+
+def calibrate(base, target, names=None, weights=None, columns=None, coarse=8):
+    """Fit the parameters ``names`` of Params ``base`` to the target moduli (MPa). Graded:
+    theta, Ec and the size ratio late/early (bounded so that both radial sizes stay in
+    the table) at fixed column counts; the count is searched outside the least squares
+    (it would make the moduli jump): ``columns`` (a list) or every ``coarse``-th feasible
+    count, then a walk by 2 from the best while the cost falls. Returns (params, moduli, scipy result), the
+    result with ``.n_columns`` and ``.scan`` [(count, cost)]."""
     names = names or fit_params(base.graded)
     wts = np.ones(len(KEYS)) if weights is None else np.asarray(weights, float)
     if "size_ratio" not in names:
         p, res = _fit(base, target, names, wts, None)
+        res.n_columns, res.scan = None, []
         return p, ring_moduli(p)[0], res
-    from woodspec.graded import graded_lattice_of
-    N0 = graded_lattice_of(base)[0].N
-    best = None
-    for N in range(max(4, N0 - 2 * span), N0 + 2 * span + 1, 2):
-        p, res = _fit(base, target, names, wts, N)
-        if best is None or res.cost < best[1].cost:
-            best = (p, res)
-        elif res.cost > 2 * best[1].cost:
-            break
-    p, res = best
+    feas = feasible_columns(base)
+    if not feas:
+        raise ValueError("no column count of the ring has radial sizes within the table")
+    done = {}
+
+    def run(N):
+        if N not in done and N in feas:
+            done[N] = _fit(base, target, names, wts, N)
+        return done.get(N)
+    todo = list(columns) if columns else feas[::coarse] + [feas[-1]]
+    for N in todo:
+        run(N)
+    if not columns:                          # walk from the best count while the cost falls
+        for step in (2, -2):
+            N = min(done, key=lambda n: done[n][1].cost)
+            while run(N + step) is not None and done[N + step][1].cost < done[N][1].cost:
+                N += step
+    if not done:
+        raise ValueError(f"none of the column counts {list(columns)} is feasible within the table")
+    N = min(done, key=lambda n: done[n][1].cost)
+    p, res = done[N]
+    res.n_columns = N
+    res.scan = sorted((n, float(r.cost)) for n, (_, r) in done.items())
     return p, ring_moduli(p)[0], res
 
 
@@ -73,13 +153,13 @@ def sensitivities(p, names=None, h=5e-3):
     return S, names
 
 
-def trade_off(base, target, key, weights=(0.3, 1.0, 3.0, 10.0)):
+def trade_off(base, target, key, weights=(0.3, 1.0, 3.0, 10.0), columns=None):
     """Best front of the residuals: refit with the weight of ``key`` varied."""
     rows = []
     i = KEYS.index(key)
     for w in weights:
         wt = np.ones(len(KEYS))
         wt[i] = w
-        p, m, _ = calibrate(base, target, weights=wt)
+        p, m, _ = calibrate(base, target, weights=wt, columns=columns)
         rows.append((w, p, m))
     return rows

@@ -47,9 +47,13 @@ def with_values(base, names, values, n_columns=None):
 
 
 def ring_block(p):
-    """The periodic block of one ring (R = x) and the fewest T periods that woodspec allows."""
+    """The periodic block of one ring (R = x) and the fewest T periods that woodspec allows
+    (its size check asks for 3 cells of the reference regular lattice)."""
+    from woodspec.lattice import HexLattice
+    lat = HexLattice.from_cell_size(p.cell_size_um, p.h_over_l, p.theta_deg)
+    width = max(0.11, 3.0001e-3 * max(lat.cell_size_t, lat.a1))
     return replace(p, preset="block", periodic=True, beta_deg=0.0, ring_tilt_deg=0.0,
-                   length_mm=p.ring_width_mm, width_mm=0.11, max_nodes=10 ** 7)
+                   length_mm=p.ring_width_mm, width_mm=width, max_nodes=10 ** 7)
 
 
 def moduli_of_stiffness(C):

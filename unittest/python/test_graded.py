@@ -1,5 +1,5 @@
 """Tests of the ring-graded cell shape (tools/woodspec/graded.py), the general periodic
-frame (tools/beamref/frame.py) and the calibration (tools/woodcal), issue 19 items 1-2.
+frame (tools/beamref/frame.py), issue 19 item 1 (the calibration: test_woodcal.py).
 
 Run:  /usr/bin/python3 -m pytest -q unittest/python/test_graded.py
 """
@@ -115,19 +115,6 @@ def test_uniform_graded_is_regular():
     t = lat.thickness(500.0 / RHO_C)
     C0 = periodic_stiffness(Honeycomb(l=lat.l, h=lat.h, theta=lat.theta, t=float(t), E=1.1e7))
     np.testing.assert_allclose(C, C0, rtol=1e-9, atol=1e-10 * abs(C0).max())
-
-
-def test_calibration_recovers_known_lattice():
-    """woodcal recovers a graded lattice (theta, Ec, radial sizes) from its own moduli."""
-    from woodcal import calibrate, ring_moduli
-    true = ws.Params(preset="block", cell_shape="graded", theta_deg=16.0, Ec=9.0e6, radial_size_um=(46.0, 10.0))
-    target = ring_moduli(true)[0]
-    start = ws.Params(preset="block", cell_shape="graded", theta_deg=12.0, Ec=1.1e7, radial_size_um=(40.0, 12.0))
-    p, m, res = calibrate(start, target)
-    for k in target:
-        assert m[k] == pytest.approx(target[k], rel=2e-3), k
-    assert p.theta_deg == pytest.approx(16.0, rel=1e-2)
-    assert p.Ec == pytest.approx(9.0e6, rel=1e-2)
 
 
 def test_cli_graded_errors(tmp_path):
