@@ -13,11 +13,13 @@ Moduli from S = C^-1: E_R = 1/S11, E_T = 1/S22, nu_RT = -S12/S11 (strain T / str
 a load along R, the convention of eq. 7), G_RT = C66. Stress unit 1e3 Pa -> MPa.
 
 References: tools/beamref.periodic_moduli (exact periodic frame with wall bending,
-stretching and shear) for the regular lattice; for the graded block the exact
-laminate (layers normal to R: e_TT, s_RR, s_RT continuous) of the same exact cell
-solution evaluated at the continuous eq. 5 wall thickness of each ring position x
-(neglects the cell-scale coupling between neighbouring layers and the thickness
-quantisation);
+stretching and shear) for the uniform regular block; for a ring block (either cell
+shape) the prediction of tools/woodcal (the exact periodic frame of the block rebuilt
+from its parameters, continuous eq. 5 wall thicknesses), and beside it the
+exact periodic frame of the data file itself (its walls at their bond types'
+thicknesses: the quantisation's share of a deviation); for the regular cell also the
+laminate (layers normal to R: e_TT, s_RR, s_RT continuous) of the exact cell solution
+at each ring position (neglects the cell-scale coupling between neighbouring layers);
 Wittel et al.'s eq. 7 (bending only) at the mean wall thickness; the spruce values.
 """
 import csv
@@ -99,6 +101,51 @@ def ref_laminate(meta, n=400):
     return moduli(laminate(Cs)), float(np.mean(t))
 
 
+def ref_woodcal(meta):
+    """woodcal's prediction (model.moduli_of_stiffness of the exact periodic frame with
+    continuous eq. 5 walls) for the block rebuilt from its parameters: for a block of
+    whole rings (the graded cell shape's) the moduli woodcal fits."""
+    from beamref.frame import specimen_stiffness
+    from woodcal.model import moduli_of_stiffness
+    from woodspec import Params, build
+    d = dict(meta["parameters"], calibrate=None)
+    if "radial_size_um" in d:
+        d["radial_size_um"] = tuple(d["radial_size_um"])
+    return moduli_of_stiffness(specimen_stiffness(build(Params(**d)), "continuous"))
+
+
+def ref_data_frame(data, meta):
+    """Exact periodic frame (beamref.frame) of the data file as written: its nodes and
+    beams, each beam at its bond type's thickness, the periodic image by minimum image."""
+    from beamref.frame import periodic_frame_stiffness
+    from woodspec.lammps_io import read_data
+    d = read_data(data)
+    at, b, bt = d["atoms"], d["bonds"], meta["bond_types"]
+    idx = np.full(int(at[:, 0].max()) + 1, -1)
+    idx[at[:, 0].astype(np.int64)] = np.arange(len(at))
+    pos = at[:, 5:7]
+    i, j = idx[b[:, 2]], idx[b[:, 3]]
+    L = np.array([d["xbox"][1] - d["xbox"][0], d["ybox"][1] - d["ybox"][0]])
+    shift = -L * np.round((pos[j] - pos[i]) / L)
+    t = np.asarray(bt["thickness_um"], float)[b[:, 1] - 1]
+    C = periodic_frame_stiffness(pos, np.stack([i, j], 1), shift, t, L[0] * L[1], E=bt["E"], G=bt["G"],
+                                 depth=bt["depth_um"])
+    return moduli(C)
+
+
+def references(lat, meta, datadir):
+    """(reference name, moduli), further rows [(name, moduli)], mean wall thickness."""
+    if meta["bond_types"]["walls"][0] == meta["bond_types"]["walls"][1]:
+        ref, t = ref_regular(meta)
+        return ("beamref exact periodic frame", ref), [], t
+    rows = [("beamref exact frame of the data file (quantised walls)", ref_data_frame(datadir / f"{lat}.data", meta))]
+    t = float(np.mean(meta["bond_types"]["thickness_um"]))
+    if meta["lattice"].get("cell_shape") != "graded":
+        lam, t = ref_laminate(meta)
+        rows.append(("laminate of beamref exact cells (continuous eq. 5 ring)", lam))
+    return ("woodcal prediction (exact frame of the block, continuous walls)", ref_woodcal(meta)), rows, t
+
+
 def eq7(meta, t):
     lat, bt = meta["lattice"], meta["bond_types"]
     m = beamref.paper_eq7(lat["l_um"], lat["h_um"], math.radians(lat["theta_deg"]), t, Ec=bt["E"])
@@ -114,22 +161,20 @@ def main(raw, outdir, datadir=None):
         meta = json.load(open(datadir / f"{lat}.json"))
         Ce, Cs = stiffness([r for r in rows if r["lattice"] == lat])
         me, ms = moduli(Ce), moduli(Cs)
-        if meta["bond_types"]["walls"][0] == meta["bond_types"]["walls"][1]:
-            ref, t = ref_regular(meta)
-            refname = "beamref exact periodic frame"
-        else:
-            ref, t = ref_laminate(meta)
-            refname = "laminate of beamref exact cells (continuous eq. 5 ring)"
-        table += [dict(lattice=lat, method="LAMMPS energy 2 e_pot/(V eps^2)", **me),
-                  dict(lattice=lat, method="LAMMPS virial stress", **ms),
-                  dict(lattice=lat, method=refname, **ref),
-                  dict(lattice=lat, method=f"paper eq. 7 (bending only), w = {t:.3f} um", **eq7(meta, t))]
+        (refname, ref), more, t = references(lat, meta, datadir)
         asym = abs(Cs[0, 1] - Cs[1, 0]) / abs(Cs[0, 1])
-        table[-4]["note"] = f"C12 from energies {1e-3 * Ce[0, 1]:.4g} MPa"
-        table[-3]["note"] = f"stress C12/C21 asymmetry {asym:.2e}"
-        for k in (-4, -3):
-            table[k]["rel_dev_from_ref"] = max(abs(table[k][q] / ref[q] - 1) for q in KEYS)
-    table.append(dict(lattice="spruce", method="measured (Wittel et al. / brief)", **SPRUCE))
+        out = [dict(lattice=lat, method="LAMMPS energy 2 e_pot/(V eps^2)", **me,
+                     note=f"C12 from energies {1e-3 * Ce[0, 1]:.4g} MPa"),
+                dict(lattice=lat, method="LAMMPS virial stress", **ms, note=f"stress C12/C21 asymmetry {asym:.2e}"),
+                dict(lattice=lat, method=refname, **ref),
+                *(dict(lattice=lat, method=n, **m) for n, m in more)]
+        if meta["lattice"].get("cell_shape") != "graded":
+            out.append(dict(lattice=lat, method=f"paper eq. 7 (bending only), w = {t:.3f} um", **eq7(meta, t)))
+        for r in out:
+            if r["method"] != refname and not r["method"].startswith("paper eq. 7"):
+                r["rel_dev_from_ref"] = max(abs(r[q] / ref[q] - 1) for q in KEYS)
+        table += out
+    table.append(dict(lattice="spruce wood", method="measured (Wittel et al. / brief)", **SPRUCE))
     outdir.mkdir(exist_ok=True)
     with open(outdir / "moduli.csv", "w", newline="") as f:
         w = csv.DictWriter(f, ["lattice", "method", *KEYS, "rel_dev_from_ref", "note"])

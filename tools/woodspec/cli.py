@@ -7,6 +7,7 @@ import sys
 from .rings import DEFAULT_RING, CALIB_B
 from .specimen import Params, PRESETS, SpecimenError, build, VERSION
 from .datafile import write_outputs
+from .lattices import LATTICES, lattice_defaults
 
 PROG = "woodspec"
 
@@ -50,6 +51,10 @@ def make_parser():
     g.add_argument("--lp-offset", type=float, default=0.1, metavar="F",
                    help="loading points lie F x width outside the end faces")
     g = ap.add_argument_group("lattice")
+    g.add_argument("--lattice", choices=list(LATTICES), default="paper",
+                   help="named microstructure (lattices.py): paper = the paper's regular cell; spruce = "
+                        "the ring-graded cell calibrated to the spruce moduli; sets the defaults of the "
+                        "options below")
     g.add_argument("--cell-size", type=float, default=30.0, metavar="UM",
                    help="tangential cell extent h + 2 l sin(theta), um")
     g.add_argument("--h-over-l", type=float, default=1.5, help="h / l")
@@ -103,6 +108,9 @@ def params_from_args(a):
 def main(argv=None):
     ap = make_parser()
     a = ap.parse_args(argv)
+    if a.lattice != "paper":             # the named lattice's defaults, explicit options win
+        ap.set_defaults(**lattice_defaults(a.lattice))
+        a = ap.parse_args(argv)
     data = a.output or f"{a.preset}.data"
     js = a.json or (os.path.splitext(data)[0] + ".json")
     try:
