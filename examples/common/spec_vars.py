@@ -17,7 +17,8 @@ def main(src, dst):
     lp = s.get("loading_points") or {}
     bt = s["bond_types"]
     ties = (lp.get("ties") or {})
-    longest = max(ties.get("length_max_um", 0.0), s["lattice"]["h_um"], s["lattice"]["l_um"])
+    longest = s.get("bond_length_max_um") or max(ties.get("length_max_um", 0.0), s["lattice"]["h_um"],
+                                                 s["lattice"]["l_um"])    # sidecars before bond_length_max_um
     p = s["parameters"]
     out = {
         "lp_left": lp.get("left_id", 0),

@@ -6,6 +6,7 @@ Checks: the outputs exist; the load rises linearly before the first break; beams
 break; the specimen separates; the data file and the node dumps are read with an
 independent reader (MDAnalysis), the damage column lies in [0, 1].
 """
+import json
 import re
 import shutil
 import subprocess
@@ -266,7 +267,7 @@ def moduli_run(tmp_path_factory):
 def test_moduli_regular_matches_beamref(moduli_run):
     """Energy and stress routes agree with the exact periodic frame solution."""
     _, t = moduli_run
-    ref = next(v for k, v in t.items() if k[0] == "regular" and k[1].startswith("beamref"))
+    ref = _ref(t, "regular", "beamref")
     for route in ("LAMMPS energy", "LAMMPS virial"):
         got = t[("regular", route)]
         for q in ("E_R", "E_T", "nu_RT"):
@@ -274,16 +275,47 @@ def test_moduli_regular_matches_beamref(moduli_run):
         assert float(got["G_RT"]) == pytest.approx(float(ref["G_RT"]), rel=3e-2), route
 
 
+def _ref(t, lat, method):
+    return next(v for k, v in t.items() if k[0] == lat and k[1].startswith(method))
+
+
 def test_moduli_graded(moduli_run):
-    """Graded block: energy = stress route, near the laminate of exact cells, and E_R > E_T."""
+    """Graded block: energy = stress route = woodcal's prediction (exact frame of the ring,
+    continuous walls) within 1 % and the data file's exact frame within 0.5 %, near the
+    laminate of exact cells, and E_R > E_T."""
     d, t = moduli_run
     e, s = t[("graded", "LAMMPS energy")], t[("graded", "LAMMPS virial")]
-    lam = next(v for k, v in t.items() if k[0] == "graded" and k[1].startswith("laminate"))
+    lam, wc, fr = (_ref(t, "graded", m) for m in ("laminate", "woodcal", "beamref exact"))
     for q in ("E_R", "E_T", "G_RT", "nu_RT"):
         assert float(e[q]) == pytest.approx(float(s[q]), rel=2e-2), q
+        for got in (e, s):
+            assert float(got[q]) == pytest.approx(float(wc[q]), rel=1e-2), q
+            assert float(got[q]) == pytest.approx(float(fr[q]), rel=5e-3), q
         assert float(s[q]) == pytest.approx(float(lam[q]), rel=0.2), q   # 8 cells per ring: ~14 %
     assert float(s["E_R"]) > float(s["E_T"]) > 10 * float(s["G_RT"])
     assert (d / "out" / "moduli.md").is_file()
+
+
+def test_moduli_spruce(tmp_path):
+    """-var lattice spruce: one ring of the calibrated ring-graded lattice (0.25 mm along T);
+    both LAMMPS routes agree with woodcal's prediction within 1 % (issue 19) and with the
+    data file's exact frame within 0.5 %, every constant."""
+    root = copy_examples(tmp_path, ["moduli"])
+    d = root / "moduli"
+    shutil.copy(EX / "moduli" / "moduli.py", d)
+    subprocess.run(["/usr/bin/python3", str(REPO / "tools" / "woodspec_cli.py"), "block", "--periodic", "--lattice",
+                    "spruce", "--width", "0.25", "-o", str(d / "spruce.data")], check=True, capture_output=True)
+    (d / "in.spruce").write_text("variable lattice index spruce\ninclude in.moduli\n")
+    _run(d, "in.spruce", timeout=600)
+    import csv
+    rows = list(csv.DictReader(open(d / "out" / "moduli.csv")))
+    assert {r["lattice"] for r in rows} == {"spruce", "spruce wood"}     # the block and the measured values
+    get = lambda m: next(r for r in rows if r["method"].startswith(m))   # noqa: E731
+    wc, fr = get("woodcal"), get("beamref exact")
+    for route in ("LAMMPS energy", "LAMMPS virial"):
+        for q in ("E_R", "E_T", "G_RT", "nu_RT"):
+            assert float(get(route)[q]) == pytest.approx(float(wc[q]), rel=1e-2), (route, q)
+            assert float(get(route)[q]) == pytest.approx(float(fr[q]), rel=5e-3), (route, q)
 
 
 # ---------------------------------------------------------------- nail
@@ -364,3 +396,31 @@ def test_rt45_rings_inward(tmp_path):
         ratio[rings] = after.mean() / before.mean()
     assert 0.95 < ratio["outward"] < 1.4, ratio
     assert ratio["inward"] > 2.0, ratio
+
+
+def test_lattice_var(tmp_path):
+    """-var lattice: spruce builds the calibrated ring-graded specimen (woodspec --lattice
+    spruce) under its own file names, at the halved timestep; paper keeps today's names; a
+    name other than paper/spruce stops every deck with an ERROR before any specimen."""
+    from woodspec.lattices import LATTICES
+    root = copy_examples(tmp_path, ["rt45_tension", "nail", "moduli"])
+    d = root / "rt45_tension"
+    (d / "in.small").write_text(f'variable tool_args index "{SMALL}"\nvariable nsteps_max index 200\n'
+                                "variable chunk index 100\ninclude in.rt45_tension\n")
+    for deck, where in (("in.small", d), ("in.nail", root / "nail"), ("in.moduli", root / "moduli")):
+        bad = subprocess.run([LMP, "-in", deck, "-var", "lattice", "pine", "-log", "none"], cwd=where,
+                             capture_output=True, text=True, timeout=60, stdin=subprocess.DEVNULL)
+        assert "ERROR: -var lattice must be paper or spruce, got pine" in bad.stdout + bad.stderr, deck
+        assert not list(where.glob("*.data")), deck
+    for rings, stem in (("outward", "rt45_default_spruce"), ("inward", "rt45_inward_default_spruce")):
+        proc = subprocess.run([LMP, "-in", "in.small", "-var", "lattice", "spruce", "-var", "rings", rings,
+                               "-log", "none"], cwd=d, capture_output=True, text=True, timeout=300,
+                              stdin=subprocess.DEVNULL)
+        text = proc.stdout + proc.stderr
+        assert proc.returncode == 0, text[-3000:]
+        p = json.load(open(d / f"{stem}.json"))["parameters"]
+        sp = LATTICES["spruce"]
+        assert (p["cell_shape"], p["theta_deg"], p["Ec"], p["radial_size_um"]) == (
+            "graded", sp["theta"], sp["Ec"], sp["radial_size"])
+        assert re.search(r"timestep = 0\.0004 ", text)
+    assert not list(d.glob("rt45_default.*"))
