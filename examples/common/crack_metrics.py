@@ -40,7 +40,7 @@ reference positions in the LAMMPS data file.
 thick_wall_shares(cracks, data_file, meta) asks where in the ring the walls break: the
 share of the specimen's thickest walls (top 20 % by thickness, the latewood) among all
 walls, among the peeled and among the ruptured walls (thickness from the bond type and
-the specimen tool's JSON, `bond_types.thickness_um`).
+the specimen tool's JSON, `bond_types.thickness_um`; bond_thickness() gives it per bond).
 """
 import json
 import sys
@@ -179,23 +179,33 @@ def wall_families(cr, data_file, ring_angle):
     return out
 
 
+def bond_thickness(bonds, meta):
+    """Wall thickness (um) of every row (id type atom1 atom2) of a data file's Bonds, from
+    its bond type and the specimen tool's JSON (`bond_types`); NaN for the tie beams."""
+    bt = meta["bond_types"]
+    typ = np.asarray(bonds)[:, 1].astype(np.int64)
+    wall = (typ >= bt["walls"][0]) & (typ <= bt["walls"][1])
+    out = np.full(len(typ), np.nan)
+    out[wall] = np.asarray(bt["thickness_um"], dtype=float)[typ[wall] - 1]
+    return out
+
+
 def thick_wall_shares(cr, data_file, meta, q=0.8):
     """{"thick_um", "thick_walls", "thick_peel", "thick_rupture"}: the walls at least as thick
     as the q-quantile of the specimen's wall thicknesses, as a share of all walls, of the
     peeled and of the ruptured walls (NaN for a mechanism with no event)."""
-    bt = meta["bond_types"]
-    tw = np.asarray(bt["thickness_um"], dtype=float)
-    b = read_data(data_file)["bonds"][:, 1:]
-    walls = b[(b[:, 0] >= bt["walls"][0]) & (b[:, 0] <= bt["walls"][1])]   # not the ties
-    w_all = tw[walls[:, 0] - 1]
+    b = read_data(data_file)["bonds"]
+    t = bond_thickness(b, meta)
+    walls = ~np.isnan(t)                                                   # not the ties
+    w_all = t[walls]
     thick = float(np.quantile(w_all, q))
-    key = {(min(a, b), max(a, b)): t for t, a, b in walls}
+    key = {(min(i, j), max(i, j)): w for w, i, j in zip(w_all, b[walls, 2], b[walls, 3])}
     out = dict(thick_um=thick, thick_walls=float((w_all >= thick).mean()),
                thick_peel=float("nan"), thick_rupture=float("nan"))
     if len(cr) == 0:
         return out
     ij = np.sort(cr[:, E.ATOMS].astype(int), axis=1)
-    w = tw[np.array([key[(a, b)] for a, b in ij]) - 1]
+    w = np.array([key[(a, b)] for a, b in ij])
     mech = cr[:, E.MECH].astype(int)
     for m, name in ((E.PEEL, "thick_peel"), (E.RUPTURE, "thick_rupture")):
         if (mech == m).any():

@@ -2,10 +2,13 @@
 """Plots of a WOODBEAM tension run: load-displacement curve and crack pattern.
 
 usage: plot_tension.py SPEC OUTDIR
-reads SPEC.data, OUTDIR/SPEC_load_displacement.csv, OUTDIR/nodes.final.dump and
-OUTDIR/cracks.final.dump; writes OUTDIR/SPEC_load_displacement.png and
-OUTDIR/SPEC_cracks.png.
+reads SPEC.data, SPEC.json, OUTDIR/SPEC_load_displacement.csv, OUTDIR/nodes.final.dump
+and OUTDIR/cracks.final.dump; writes OUTDIR/SPEC_load_displacement.png and
+OUTDIR/SPEC_cracks.png. The crack picture shades the intact walls by their thickness
+(grey, thin = light, thick = dark, with a colour bar): the annual rings show under the
+broken walls (red: rupture, blue: peeling), so one sees where in the ring a crack runs.
 """
+import json
 import sys
 from pathlib import Path
 
@@ -14,8 +17,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.colors import LinearSegmentedColormap, Normalize  # noqa: E402
 
 import summary  # noqa: E402  (same folder)
+from crack_metrics import bond_thickness  # noqa: E402  (same folder)
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
 from woodspec import events as E  # noqa: E402
 from woodspec.lammps_io import read_data, read_dump, read_events  # noqa: E402
@@ -39,24 +44,53 @@ def plot_load(spec, out, title):
     return png
 
 
-def plot_cracks(spec, out, data, title):
+RING_CMAP = LinearSegmentedColormap.from_list("ring", ["0.8", "0.2"])   # thin walls light, thick dark
+
+
+def ring_layer(seg, thickness, intact):
+    """The intact walls (segments seg, mm) shaded by their thickness (um): a LineCollection
+    whose array is the thickness, grey from RING_CMAP over the specimen's wall range, the
+    line width growing with it (0.25 to 0.9 pt), so the rings show under the cracks."""
+    w = np.asarray(thickness, float)
+    walls = ~np.isnan(w)
+    lo, hi = float(np.min(w[walls])), float(np.max(w[walls]))
+    norm = Normalize(lo, hi if hi > lo else lo + 1.0)
+    sel = intact & walls
+    lc = LineCollection(seg[sel], cmap=RING_CMAP, norm=norm, linewidths=0.3 + 0.6 * norm(w[sel]).clip(0, 1))
+    lc.set_array(w[sel])
+    return lc
+
+
+def broken_mechanism(bonds, cr):
+    """Mechanism of every bond row (0 = intact) from the crack events."""
+    broken = {}
+    for a, b, mech in zip(cr[:, E.ATOM1].astype(int), cr[:, E.ATOM2].astype(int), cr[:, E.MECH].astype(int)):
+        broken[(min(a, b), max(a, b))] = mech
+    return np.array([broken.get((min(a, b), max(a, b)), 0) for a, b in bonds[:, 2:4]], dtype=int)
+
+
+def final_segments(out, bonds):
+    """(m, 2, 2) end points (mm) of the data file's bonds at the nodes' final positions."""
     nodes = read_dump(out / "nodes.final.dump", last=True)
     ids = nodes.column("id").astype(np.int64)
     pos = np.zeros((ids.max() + 1, 2))
     pos[ids] = np.column_stack([nodes.column("x"), nodes.column("y")])
+    return np.stack([pos[bonds[:, 2]], pos[bonds[:, 3]]], axis=1) * 1e-3
+
+
+def draw_rings(fig, ax, seg, bonds, meta, mech):
+    """The ring layer of the intact walls with its colour bar."""
+    rings = ax.add_collection(ring_layer(seg, bond_thickness(bonds, meta), mech == 0))
+    fig.colorbar(rings, ax=ax, shrink=0.8, pad=0.01, label="intact wall thickness (um): the annual rings")
+
+
+def plot_cracks(spec, out, data, title, meta=None):
     bonds = read_data(data)["bonds"]
-    cr = read_events(out / "cracks.final.dump")
-    broken = {}
-    for a, b, mech in zip(cr[:, E.ATOM1].astype(int), cr[:, E.ATOM2].astype(int), cr[:, E.MECH].astype(int)):
-        broken[(min(a, b), max(a, b))] = mech
-    key = [(min(a, b), max(a, b)) for a, b in bonds[:, 2:4]]
-    mech = np.array([broken.get(k, 0) for k in key])
-    lp = set(ids[nodes.column("type") > 1].tolist())
-    tie = np.array([a in lp or b in lp for a, b in bonds[:, 2:4]])
-    seg = np.stack([pos[bonds[:, 2]], pos[bonds[:, 3]]], axis=1) * 1e-3
+    meta = meta or json.loads(Path(data).with_suffix(".json").read_text())
+    mech = broken_mechanism(bonds, read_events(out / "cracks.final.dump"))
+    seg = final_segments(out, bonds)
     fig, ax = plt.subplots(figsize=(10, 5.5))
-    ok = (mech == 0) & ~tie
-    ax.add_collection(LineCollection(seg[ok], colors="0.6", linewidths=0.3))
+    draw_rings(fig, ax, seg, bonds, meta, mech)
     for m, c, lab in ((E.RUPTURE, "red", "wall rupture"), (E.PEEL, "blue", "peeling")):
         sel = mech == m
         ax.add_collection(LineCollection(seg[sel], colors=c, linewidths=1.2, label=f"{lab} ({sel.sum()})"))

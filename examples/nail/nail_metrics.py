@@ -20,7 +20,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "common"))
 import crack_metrics  # noqa: E402  (puts tools/ on the path)
 from woodspec import events as E  # noqa: E402
-from woodspec.lammps_io import read_dump  # noqa: E402
+from woodspec.lammps_io import read_data  # noqa: E402
 import summary  # noqa: E402
 
 
@@ -65,10 +65,12 @@ def plot(deck, out, spec="nail_default"):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from plot_tension import broken_mechanism, draw_rings, final_segments
     cr = crack_metrics.read_cracks(Path(out) / "cracks.final.dump")
-    nodes = read_dump(Path(out) / "nodes.final.dump", last=True)
-    fig, ax = plt.subplots(figsize=(6.5, 6))
-    ax.scatter(nodes.column("x") * 1e-3, nodes.column("y") * 1e-3, s=0.3, c="0.75")
+    bonds = read_data(Path(deck) / f"{spec}.data")["bonds"]
+    meta = json.load(open(Path(deck) / f"{spec}.json"))
+    fig, ax = plt.subplots(figsize=(7.5, 6))
+    draw_rings(fig, ax, final_segments(Path(out), bonds), bonds, meta, broken_mechanism(bonds, cr))
     for mech, col, lab in ((E.RUPTURE, "red", "wall rupture"), (E.PEEL, "blue", "peeling")):
         s = cr[:, E.MECH] == mech
         ax.scatter(cr[s, E.XY][:, 0] * 1e-3, cr[s, E.XY][:, 1] * 1e-3, s=4, c=col, label=f"{lab} ({s.sum()})")

@@ -74,3 +74,44 @@ def test_notch_crack_is_the_cluster_at_the_notch_not_the_largest():
     assert CM.initiation_near(cr, tip, 300.0, frac=0.25) == pytest.approx(1.0)
     # nothing within reach of the notch tip: an empty notch crack
     assert CM.notch_crack(cr[10:, E.XY], tip).sum() == 0
+
+
+def _small_rt(tmp_path):
+    import woodspec as ws
+    spec = ws.build(ws.Params(preset="rt", length_mm=0.8, width_mm=0.4, notch_depth_mm=0.1))
+    ws.write_outputs(spec, str(tmp_path / "s.data"), str(tmp_path / "s.json"))
+    import json
+    from woodspec.lammps_io import read_data
+    return spec, read_data(tmp_path / "s.data")["bonds"], json.loads((tmp_path / "s.json").read_text())
+
+
+def test_bond_thickness_is_the_walls_thickness(tmp_path):
+    """bond_thickness: every wall of the data file gets its quantised thickness (the
+    specimen's wall_wq, in bond order), the tie beams NaN."""
+    spec, bonds, meta = _small_rt(tmp_path)
+    t = CM.bond_thickness(bonds, meta)
+    np.testing.assert_allclose(t[:spec.n_walls], spec.wall_wq, rtol=1e-9)
+    assert np.isnan(t[spec.n_walls:]).all() and len(t) > spec.n_walls
+
+
+def test_crack_picture_shades_the_rings(tmp_path):
+    """The crack picture's ring layer: the intact walls only, coloured by their thickness,
+    darker and wider for thicker walls (latewood darker than earlywood)."""
+    sys.path.insert(0, str(REPO / "examples" / "common"))
+    import plot_tension as PT
+    spec, bonds, meta = _small_rt(tmp_path)
+    t = CM.bond_thickness(bonds, meta)
+    seg = np.stack([spec.pos[bonds[:, 2] - 1], spec.pos[bonds[:, 3] - 1]], axis=1) * 1e-3
+    intact = np.ones(len(bonds), bool)
+    intact[:50] = False                                   # 50 broken walls
+    lc = PT.ring_layer(seg, t, intact)
+    sel = intact & ~np.isnan(t)
+    np.testing.assert_array_equal(lc.get_array(), t[sel])
+    assert len(lc.get_segments()) == sel.sum()
+    grey = lc.to_rgba(lc.get_array())[:, 0]
+    order = np.argsort(t[sel])
+    assert np.all(np.diff(grey[order]) <= 1e-12) and grey[order[0]] - grey[order[-1]] > 0.5
+    width = np.asarray(lc.get_linewidths())
+    assert np.all(np.diff(width[order]) >= -1e-12) and width[order[-1]] > 2 * width[order[0]]
+    late = t[sel] >= np.quantile(t[sel], 0.8)
+    assert grey[late].mean() < grey[~late].mean() - 0.2
