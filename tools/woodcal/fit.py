@@ -42,8 +42,12 @@ def _gaps_per_ring(base):
     ring = RingFunction(base.rho_min, base.ring_a, base.ring_b, base.ring_c)
     x = np.linspace(0.0, 1.0, 20001)
     f = 1.0 - RadialProfile(1.0, 0.0).size(ring, x)      # the profile's ring fraction
-    W = base.ring_width_mm * 1e3
-    return lambda r: W * np.trapz(2.0 / (1.0 + (r - 1.0) * f), x)
+    W, dx = base.ring_width_mm * 1e3, np.diff(x)
+
+    def gaps(r):
+        g = 2.0 / (1.0 + (r - 1.0) * f)
+        return W * float(np.sum(0.5 * (g[1:] + g[:-1]) * dx))
+    return gaps
 
 
 def ratio_bounds(base, n_columns, sizes=TABLE_RADIAL_UM):
