@@ -77,8 +77,9 @@ def _woodspec_args(p):
 
 
 def _report(p, m, res, m0, target, names):
-    print(f"woodcal: cell shape {p.cell_shape}, fitted {', '.join(names)} ({res.nfev} evaluations at the best "
-          f"column count, {res.message})")
+    where = " at the best column count" if res.scan else ""
+    print(f"woodcal: cell shape {p.cell_shape}, fitted {', '.join(names)} ({res.nfev} evaluations{where}, "
+          f"{res.message})")
     print(f"{'':<22}" + "".join(f"{k:>21}" for k in KEYS))
     print(_row("target", target, target))
     print(_row("start", m0, target))
