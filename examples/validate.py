@@ -471,7 +471,9 @@ def moduli_section(moduli_dir):
             "uniform wall thickness of 500 kg/m³), strains 1e-4, relaxed with damped dynamics. The energy",
             "and the stress route are independent measurements of the same stiffness; the reference for",
             "the regular lattice is the exact periodic frame solution of `tools/beamref`, for the graded",
-            "block a laminate estimate (see `examples/moduli/moduli.py`). Eq. 7 is bending-only",
+            "block woodcal's prediction (the exact periodic frame of the block, continuous walls), beside",
+            "it the exact frame of the data file and a laminate estimate (see `examples/moduli/moduli.py`).",
+            "Eq. 7 is bending-only",
             "Gibson–Ashby, which overestimates the lattice's E_R because the nearly radial l walls",
             "mostly stretch.", "",
             *(moduli_dir / "out" / "moduli.md").read_text().splitlines(), ""]
