@@ -118,7 +118,8 @@ def ghost_cut(spec):
     """comm cutoff: > longest beam (tie beams of notched specimens included)."""
     lp = spec.get("loading_points") or {}
     ties = lp.get("ties") or {}
-    longest = max(ties.get("length_max_um", 0.0), spec["lattice"]["h_um"], spec["lattice"]["l_um"])
+    tie_bonds = 0.0 if ties.get("grips") == "fix" else ties.get("length_max_um", 0.0)
+    longest = max(tie_bonds, spec["lattice"]["h_um"], spec["lattice"]["l_um"])
     return round(1.2 * longest + 10.0, 3)
 
 
@@ -189,6 +190,8 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, thermo=1000, dump_e
         v["boundary"] = '"p p p"'
     if not lp:
         v["grip"] = 0.0
+    else:    # the deck couples the loading points as the data file needs
+        v["grips"] = (lp.get("ties") or {}).get("grips", "bonds")
     box = [f"processors {processors}"] if processors else []
     if balance and balance.get("tiled"):
         box.append("comm_style tiled")

@@ -9,6 +9,7 @@
 
 #include "bond_timoshenko.h"
 #include "fix_beam_break.h"
+#include "fix_beam_grip.h"
 #include "fix_gear.h"
 
 using namespace LAMMPS_NS;
@@ -42,4 +43,5 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   reg(lmp, handle, regfunc, "bond", "timoshenko", (void *) &bond_creator<BondTimoshenko>);
   reg(lmp, handle, regfunc, "fix", "gear", (void *) &fix_creator<FixGear>);
   reg(lmp, handle, regfunc, "fix", "beam/break", (void *) &fix_creator<FixBeamBreak>);
+  reg(lmp, handle, regfunc, "fix", "beam/grip", (void *) &fix_creator<FixBeamGrip>);
 }

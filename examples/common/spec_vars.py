@@ -4,7 +4,8 @@
 usage: spec_vars.py SPEC.json OUT.vars
 The include file defines: lp_left, lp_right (atom IDs), tie_lo, tie_hi (bond
 types of the tie beams), wall_hi, ghost_cut (longest beam + margin, for
-comm_modify cutoff), peel_area (mean wall cross-section), ring_angle (ring
+comm_modify cutoff), grip_fix (1: no tie bonds, the ties by fix beam/grip on the
+nodes of molecule 2 and 3), peel_area (mean wall cross-section), ring_angle (ring
 tangent direction in the global frame, degrees), width_um, length_um, depth_um,
 and for the nail preset nail_cx, nail_cy (centre of the nail).
 """
@@ -17,7 +18,8 @@ def main(src, dst):
     lp = s.get("loading_points") or {}
     bt = s["bond_types"]
     ties = (lp.get("ties") or {})
-    longest = max(ties.get("length_max_um", 0.0), s["lattice"]["h_um"], s["lattice"]["l_um"])
+    grip_fix = 1 if ties.get("grips") == "fix" else 0    # ties by fix beam/grip: no tie bonds
+    longest = max(0.0 if grip_fix else ties.get("length_max_um", 0.0), s["lattice"]["h_um"], s["lattice"]["l_um"])
     p = s["parameters"]
     out = {
         "lp_left": lp.get("left_id", 0),
@@ -26,6 +28,7 @@ def main(src, dst):
         "tie_hi": (bt.get("ties") or [0, 0])[1],
         "wall_hi": bt["walls"][1],
         "ghost_cut": round(1.2 * longest + 10.0, 3),
+        "grip_fix": grip_fix,
         "peel_area": s.get("mean_wall_area", s.get("mean_wall_area_um2")),
         "ring_angle": s["ring_tangent_angle_deg"],
         "width_um": 1000.0 * p["width_mm"],

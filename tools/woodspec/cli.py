@@ -49,6 +49,10 @@ def make_parser():
                    help="slot with a semicircular tip or a straight (flat-ended) slot")
     g.add_argument("--lp-offset", type=float, default=0.1, metavar="F",
                    help="loading points lie F x width outside the end faces")
+    g.add_argument("--grips", choices=["bonds", "fix"], default="bonds",
+                   help="bonds: a tie bond from every border node to its loading point; fix: no tie "
+                        "bonds, the border nodes get molecule ID 2 (left) or 3 (right), the ties are "
+                        "made by fix beam/grip (memory independent of the number of ties)")
     g = ap.add_argument_group("lattice")
     g.add_argument("--cell-size", type=float, default=30.0, metavar="UM",
                    help="tangential cell extent h + 2 l sin(theta), um")
@@ -97,7 +101,7 @@ def params_from_args(a):
                   ring_c=a.ring_c, calibrate=tuple(a.calibrate) if a.calibrate else None,
                   rho_c=a.rho_c, ntypes=a.ntypes, Ec=a.Ec, Gc=a.Gc, depth_um=a.depth,
                   lp_offset=a.lp_offset, mass_model=a.mass_model, max_nodes=a.max_nodes,
-                  cell_shape=a.cell_shape, radial_size_um=tuple(a.radial_size))
+                  cell_shape=a.cell_shape, radial_size_um=tuple(a.radial_size), grips=a.grips)
 
 
 def main(argv=None):

@@ -24,7 +24,7 @@ def write_data(spec, fh):
              f"beta {FMT % p.beta_deg} periodic {int(p.periodic)}")
     lammps_io.write_data(fh, title, (xlo, xhi, ylo, yhi), spec.pos, 2.0 * spec.radius, spec.lammps_density,
                          bonds=spec.bonds, bond_type=spec.btype, atom_type=spec.atype, atom_types=3,
-                         bond_types=nt, coeffs=coeffs, fmt=FMT_X, coeff_fmt=FMT)
+                         bond_types=nt, coeffs=coeffs, fmt=FMT_X, coeff_fmt=FMT, molecule=spec.molecule)
 
 
 def json_text(spec):

@@ -7,7 +7,7 @@ import numpy as np
 from .graded import graded_lattice_of, cell_densities
 from .lattice import HexLattice, WALL_H, WALL_L, hex_relative_density, rotation
 from .rings import RingFunction
-from .specimen import (KGM3, Outline, Specimen, SpecimenError, _Patch, _attach_loading_points, _lump,
+from .specimen import (KGM3, Outline, Specimen, SpecimenError, _Patch, _attach_loading_points, _lump, tie_bond_length,
                        _node_box, _quantised_grading, _summary, _wall_ring_position, prune)
 
 
@@ -122,7 +122,8 @@ def build_graded(p):
                     inertia=atoms.inertia, bonds=atoms.bonds, btype=atoms.btype, n_nodes=len(pos),
                     n_walls=len(walls), wall_kind=kind, wall_x=grading.x, wall_rho=grading.rho,
                     wall_w=grading.w, wall_wq=grading.wq, type_w=atoms.type_w, box=box,
-                    periodic=p.periodic, outline=patch.outline, lp_ids=atoms.lp_ids, wall_len=Lw, graded=g)
+                    periodic=p.periodic, outline=patch.outline, lp_ids=atoms.lp_ids, wall_len=Lw, graded=g,
+                    molecule=atoms.molecule)
     spec.wall_col = cols
     spec.meta = _summary(spec, patch, grading, atoms, cell)
     _graded_summary(spec, g, scale, ring, Lw, atoms)
@@ -152,4 +153,4 @@ def _graded_summary(spec, g, scale, ring, Lw, atoms):
              "(area-weighted mean; deviation from eq. 5 at the cell centre, interface cells excluded); "
              "walls_quantised: local-cell density of the quantised walls, wall-length weighted")
     wmax = float(Lw.max())
-    meta.update(wall_length_max_um=wmax, bond_length_max_um=max(wmax, atoms.ties.get("length_max_um", 0.0)))
+    meta.update(wall_length_max_um=wmax, bond_length_max_um=max(wmax, tie_bond_length(atoms.ties)))

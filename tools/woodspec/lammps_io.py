@@ -25,13 +25,13 @@ def _rows(fmt, *cols):
 
 def write_data(fh, title, box, pos, diameter, density, bonds=None, bond_type=None, atom_type=None,
                atom_types=1, bond_types=None, coeffs=None, coeff_style="timoshenko", tilt=None,
-               fmt="%.17g", coeff_fmt="%.10g", chunk=500000):
+               fmt="%.17g", coeff_fmt="%.10g", chunk=500000, molecule=None):
     """Write an ``atom_style bpm/sphere`` data file (2d: z = 0, box z = [-0.5, 0.5]) to the
     text stream ``fh``.
 
     ``box`` = (xlo, xhi, ylo, yhi); ``pos`` (n, 2); ``bonds`` (m, 2) 0-based atom indices
     (IDs are written 1-based, in this order); ``diameter``, ``density``, ``atom_type``
-    (default 1) and ``bond_type`` (default 1) are scalars or per-row arrays; ``coeffs``
+    (default 1), ``bond_type`` (default 1) and ``molecule`` (default 1) are scalars or per-row arrays; ``coeffs``
     (k, c) the optional Bond Coeffs rows of type 1..k; ``tilt``: the xy tilt factor of a
     triclinic box. Floats of the atoms and the box use ``fmt``, coefficients ``coeff_fmt``."""
     pos = np.asarray(pos, float)
@@ -54,8 +54,9 @@ def write_data(fh, title, box, pos, diameter, density, bonds=None, bond_type=Non
     at = np.broadcast_to(np.asarray(1 if atom_type is None else atom_type, np.int64), (n,))
     dia = np.broadcast_to(np.asarray(diameter, float), (n,))
     rho = np.broadcast_to(np.asarray(density, float), (n,))
-    rows = _rows(f"%d 1 %d {fmt} {fmt} {fmt} {fmt} 0", range(1, n + 1), at.tolist(), dia.tolist(),
-                 rho.tolist(), pos[:, 0].tolist(), pos[:, 1].tolist())
+    mol = np.broadcast_to(np.asarray(1 if molecule is None else molecule, np.int64), (n,))
+    rows = _rows(f"%d %d %d {fmt} {fmt} {fmt} {fmt} 0", range(1, n + 1), mol.tolist(), at.tolist(),
+                 dia.tolist(), rho.tolist(), pos[:, 0].tolist(), pos[:, 1].tolist())
     fh.write("\n".join(rows))
     del rows
     fh.write("\n")

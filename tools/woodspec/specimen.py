@@ -64,6 +64,7 @@ class Params:
     max_nodes: int = 4_000_000
     cell_shape: str = "regular"    # regular: one cell (the paper's simplification) | graded (graded.py)
     radial_size_um: tuple = (40.0, 12.0)   # graded: radial cell size at ring start / end
+    grips: str = "bonds"           # bonds: tie bonds to the loading points | fix: for fix beam/grip
 
     @property
     def graded(self):
@@ -159,6 +160,8 @@ def _validate(p):
                 raise SpecimenError(f"a round notch needs depth >= width/2 ({0.5 * w:g} mm), got {d:g} mm")
     if p.cell_shape not in ("regular", "graded"):
         raise SpecimenError(f"cell shape must be regular or graded, got '{p.cell_shape}'")
+    if p.grips not in ("bonds", "fix"):
+        raise SpecimenError(f"grips must be bonds or fix, got '{p.grips}'")
     if p.graded:
         from .graded import validate_graded
         validate_graded(p)
@@ -333,6 +336,7 @@ class Specimen:
     meta: dict = field(default_factory=dict)
     wall_len: np.ndarray = None    # graded cell shape: length of every wall (um)
     graded: object = None          # graded cell shape: the GradedLattice
+    molecule: np.ndarray = None    # grips fix: molecule ID = type of the node's loading point, else 1
 
     @property
     def n_atoms(self):
@@ -565,6 +569,7 @@ class _Atoms:
     type_w: np.ndarray
     lp_ids: tuple = None
     ties: dict = field(default_factory=dict)
+    molecule: np.ndarray = None
 
 
 def _attach_loading_points(p, outline, cell, pos, walls, mass, inertia, grading):
@@ -600,8 +605,12 @@ def _attach_loading_points(p, outline, cell, pos, walls, mass, inertia, grading)
     atoms.mass = np.concatenate([mass, lp_mass])
     atoms.inertia = np.concatenate([inertia, lp_I])
     atoms.atype = np.concatenate([atoms.atype, [2, 3]])
-    atoms.bonds = np.concatenate([walls, tie_b])
-    atoms.btype = np.concatenate([atoms.btype, tie_t])
+    if p.grips == "fix":    # the ties by fix beam/grip: the border nodes marked, no tie bonds
+        atoms.molecule = np.ones(len(atoms.pos), np.int64)
+        atoms.molecule[left], atoms.molecule[right] = 2, 3
+    else:
+        atoms.bonds = np.concatenate([walls, tie_b])
+        atoms.btype = np.concatenate([atoms.btype, tie_t])
     w_tie = float(grading.type_w.max())
     atoms.type_w = np.concatenate([grading.type_w, [w_tie, w_tie]])
     atoms.lp_ids = (iL + 1, iR + 1)
@@ -609,6 +618,8 @@ def _attach_loading_points(p, outline, cell, pos, walls, mass, inertia, grading)
     atoms.ties = dict(left=int(len(left)), right=int(len(right)), thickness_um=w_tie,
                       length_min_um=float(tl.min()), length_max_um=float(tl.max()),
                       border_distance_um=cell, lp_offset_um=off)
+    if p.grips == "fix":
+        atoms.ties.update(grips="fix", molecule_left=2, molecule_right=3)
     return atoms
 
 
@@ -640,7 +651,7 @@ def build(params):
                     inertia=atoms.inertia, bonds=atoms.bonds, btype=atoms.btype, n_nodes=n_nodes,
                     n_walls=n_walls, wall_kind=kind, wall_x=grading.x, wall_rho=grading.rho,
                     wall_w=grading.w, wall_wq=grading.wq, type_w=atoms.type_w, box=box,
-                    periodic=p.periodic, outline=patch.outline, lp_ids=atoms.lp_ids)
+                    periodic=p.periodic, outline=patch.outline, lp_ids=atoms.lp_ids, molecule=atoms.molecule)
     spec.meta = _summary(spec, patch, grading, atoms, cell)
     return spec
 
@@ -681,8 +692,13 @@ def _summary(spec, patch, grading, atoms, cell):
     )
     meta.update(_outline_summary(spec, cell))
     meta.update(wall_length_max_um=max(lat.h, lat.l),
-                bond_length_max_um=max(lat.h, lat.l, atoms.ties.get("length_max_um", 0.0)))
+                bond_length_max_um=max(lat.h, lat.l, tie_bond_length(atoms.ties)))
     return meta
+
+
+def tie_bond_length(ties):
+    """Longest tie bond (0 when fix beam/grip makes the ties: no bonds)."""
+    return 0.0 if ties.get("grips") == "fix" else ties.get("length_max_um", 0.0)
 
 
 def _counts(spec, walls):
@@ -756,6 +772,8 @@ def _outline_summary(spec, cell):
 
 def _params_dict(p):
     d = asdict(p)
+    if p.grips == "bonds":    # the sidecar of tie bonds stays as it was
+        del d["grips"]
     if not p.graded:      # the regular lattice's sidecar stays as it was
         del d["cell_shape"], d["radial_size_um"]
     else:
