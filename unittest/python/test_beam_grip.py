@@ -16,6 +16,7 @@ order):
 """
 import json
 import re
+import sys
 import subprocess
 from pathlib import Path
 
@@ -79,6 +80,30 @@ def deck(g, np_=1, body=LOADS, cut=None):
 
 def forces(path):
     return np.loadtxt(path, skiprows=9)
+
+
+def test_tool_writes_the_tied_nodes_instead_of_the_ties(specs):
+    """--grips fix: the same atoms and walls, no tie bonds; molecule 2 (3) = exactly the
+    nodes tied to the left (right) loading point by --grips bonds; short ghost cutoff."""
+    sys.path.insert(0, str(REPO / "tools"))
+    from woodspec.lammps_io import read_data
+    b, f = read_data(specs / "bonds.data"), read_data(specs / "fix.data")
+    np.testing.assert_array_equal(b["atoms"][:, [0, 2, 3, 4, 5, 6]], f["atoms"][:, [0, 2, 3, 4, 5, 6]])
+    np.testing.assert_array_equal(b["bond_coeffs"], f["bond_coeffs"])
+    jb = json.loads((specs / "bonds.json").read_text())
+    ties = np.arange(len(b["bonds"])) >= len(f["bonds"])
+    np.testing.assert_array_equal(b["bonds"][~ties], f["bonds"])
+    mol = dict(zip(f["atoms"][:, 0].astype(int), f["atoms"][:, 1].astype(int)))
+    for side, lp, m in (("left", "left_id", 2), ("right", "right_id", 3)):
+        tied = b["bonds"][ties & (b["bonds"][:, 3] == jb["loading_points"][lp]), 2]
+        assert len(tied) == jb["loading_points"]["ties"][side] > 0
+        assert sorted(tied) == sorted(i for i, v in mol.items() if v == m)
+    assert set(mol.values()) == {1, 2, 3}
+    vb, vf = ((specs / f"{g}.vars").read_text() for g in ("bonds", "fix"))
+    cut = lambda v: float(re.search(r"ghost_cut equal (\S+)", v).group(1))
+    lat = jb["lattice"]
+    assert cut(vf) == round(1.2 * max(lat["h_um"], lat["l_um"]) + 10.0, 3) < cut(vb)
+    assert "grip_fix equal 1" in vf and "grip_fix equal 0" in vb
 
 
 @pytest.mark.parametrize("np_", [1, 2])

@@ -1,5 +1,6 @@
 """Ghost shell of the notched tension decks: comm mode multi against one cutoff.
 
+Tie bonds (-var grips bonds; fix beam/grip, the default, needs no long cutoff at all).
 examples/common/tension.lmp (-var ghost multi, the default) gives the long comm cutoff
 (> longest tie beam) only to the loading points (atom types 2, 3) and a lattice cutoff
 (1.2 x longest wall + 10 um, measured by run 0) to the nodes. This is only a change of
@@ -26,7 +27,7 @@ def _setup(tmp):
     ex = copy_examples(tmp, ["rt_tension"])
     d = ex / "rt_tension"
     (d / "in.small").write_text(
-        f'variable spec index rt_small\nvariable tool_args index "{SMALL}"\n'
+        f'variable spec index rt_small\nvariable grips index bonds\nvariable tool_args index "{SMALL}"\n'
         f"variable dump_every index 100000\nvariable nsteps_max index {STEPS}\n"
         "include in.rt_tension\n"
         "write_dump all custom out/final_${ghost}.dump id x y vx vy omegaz "
