@@ -289,15 +289,20 @@ def parse_log(text):
 
 def run_lmp(deck, name, np_=1, rss=True, timeout=1800, workdir=None, keep_out=False):
     """Write deck to WORK/name.lmp, run it (np_ ranks), return the parsed log (+ max RSS,
-    wall time). The dump directory out_<name> is removed afterwards unless keep_out."""
+    wall time; with np_ > 1 also rss_rank_mb, the max RSS of every rank, and cpu_rank_s,
+    its user + system time). The dump directory out_<name> is removed afterwards unless keep_out."""
     workdir = Path(workdir or WORK)
     workdir.mkdir(parents=True, exist_ok=True)
     inp = workdir / f"{name}.lmp"
     inp.write_text(deck)
     logf = workdir / f"{name}.log"
     (workdir / "out").mkdir(exist_ok=True)
-    cmd = mpi_cmd(np_) + [find_lmp(), "-in", inp.name, "-log", logf.name, "-screen", "none"]
+    lmp = [find_lmp(), "-in", inp.name, "-log", logf.name, "-screen", "none"]
     timef = workdir / f"{name}.time"
+    per_rank = rss and np_ > 1 and os.path.exists("/usr/bin/time")
+    if per_rank:    # every rank under its own /usr/bin/time -v
+        lmp = ["sh", "-c", f'exec /usr/bin/time -v -o {timef}.$OMPI_COMM_WORLD_RANK "$0" "$@"'] + lmp
+    cmd = mpi_cmd(np_) + lmp
     if rss and os.path.exists("/usr/bin/time"):
         cmd = ["/usr/bin/time", "-v", "-o", str(timef)] + cmd
     t0 = time.time()
@@ -316,6 +321,15 @@ def run_lmp(deck, name, np_=1, rss=True, timeout=1800, workdir=None, keep_out=Fa
             # with mpirun this is the largest single process (time -v follows the
             # largest child); per rank RSS for np>1
             r["max_rss_mb"] = int(mm.group(1)) / 1024.0
+        t = timef.read_text()
+        r["cpu_s"] = sum(float(re.search(rf"{w} time \(seconds\): (\S+)", t).group(1)) for w in ("User", "System"))
+    if per_rank:
+        rank_rss, rank_cpu = [], []
+        for k in range(np_):
+            t = Path(f"{timef}.{k}").read_text()
+            rank_rss.append(int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", t).group(1)) / 1024.0)
+            rank_cpu.append(sum(float(re.search(rf"{w} time \(seconds\): (\S+)", t).group(1)) for w in ("User", "System")))
+        r["rss_rank_mb"], r["cpu_rank_s"] = rank_rss, rank_cpu
     if not keep_out:
         shutil.rmtree(workdir / "out", ignore_errors=True)
     return r
