@@ -14,6 +14,8 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "restart_extra.h"
+
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -375,10 +377,7 @@ int FixBeamBreak::pack_restart(int i, double *buf)
 
 void FixBeamBreak::unpack_restart(int nlocal, int nth)
 {
-  double **extra = atom->extra;
-  int m = 0;
-  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
-  nbroken[nlocal] = extra[nlocal][m + 1];
+  nbroken[nlocal] = restart_values(atom->extra[nlocal], nth)[0];
 }
 
 int FixBeamBreak::size_restart(int /*nlocal*/)

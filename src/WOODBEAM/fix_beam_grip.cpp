@@ -12,6 +12,7 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "restart_extra.h"
 #include "woodbeam_compat.h"
 
 #include "bond.h"
@@ -319,11 +320,8 @@ int FixBeamGrip::pack_restart(int i, double *buf)
 
 void FixBeamGrip::unpack_restart(int nlocal, int nth)
 {
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  for (int k = 0; k < NREF; k++) ref[nlocal][k] = extra[nlocal][m++];
+  const double *v = restart_values(atom->extra[nlocal], nth);
+  for (int k = 0; k < NREF; k++) ref[nlocal][k] = v[k];
 }
 
 int FixBeamGrip::size_restart(int /*nlocal*/)

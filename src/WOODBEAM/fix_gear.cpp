@@ -30,6 +30,7 @@
 
 #include "bond_timoshenko.h"
 #include "planar_rotation.h"
+#include "restart_extra.h"
 
 #include <cmath>
 #include <cstring>
@@ -624,13 +625,10 @@ int FixGear::pack_restart(int i, double *buf)
 
 void FixGear::unpack_restart(int nlocal, int nth)
 {
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
+  const double *v = WoodBeam::restart_values(atom->extra[nlocal], nth);
   double *s = state(nlocal);
-  for (int k = 0; k < NVAL; k++) s[k] = extra[nlocal][m++];
-  gflag[nlocal] = (signed char) extra[nlocal][m];
+  for (int k = 0; k < NVAL; k++) s[k] = v[k];
+  gflag[nlocal] = (signed char) v[NVAL];
 }
 
 int FixGear::size_restart(int /*nlocal*/)
