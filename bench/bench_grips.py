@@ -14,7 +14,8 @@
    also of the CPU time (user + system of all ranks: less sensitive to other load).
 
     /usr/bin/python3 bench/bench_grips.py [--nodes 1e6] [--mem-steps 1000] [--eff-steps 2000]
-                                          [--repeat 3] [--skip-memory] [--skip-efficiency]
+                                          [--repeat 3] [--grips fix bonds]
+                                          [--skip-memory] [--skip-efficiency]
 Writes bench/results/grips.json.
 """
 import argparse
@@ -27,7 +28,6 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import common as C  # noqa: E402
 
-GRIPS = ("fix", "bonds")
 
 
 def notched(nodes, grips):
@@ -44,7 +44,7 @@ def special_max(run_name):
 
 def memory(a):
     out = {}
-    for g in GRIPS:
+    for g in a.grips:
         data, spec = notched(a.nodes, g)
         deck = C.scene_deck(data, spec, a.mem_steps, thermo=a.mem_steps, dump_every=0)
         name = f"grips_mem_{g}"
@@ -59,7 +59,7 @@ def memory(a):
                       tie_bonds=spec["counts"]["tie_beams"], ties=spec["loading_points"]["ties"],
                       max_rss_rank_mb=r["rss_rank_mb"], lammps_mem_mb_min_avg_max=r.get("mem_mb"),
                       special_max=special_max(name), loop_s=r["loop_s"], steps=r["steps"], wall_s=r["wall_s"],
-                      cpu_rank_s=r["cpu_rank_s"], nghost=r.get("nghost"))
+                      cpu_rank_s=r["cpu_rank_s"], nghost=r.get("nghost"), machine=C.machine_info())
         C.log(f"  max RSS per rank {', '.join(f'{x:.0f}' for x in r['rss_rank_mb'])} MB, special max "
               f"{out[g]['special_max']}, loop {r['loop_s']:.1f} s, wall {r['wall_s']:.1f} s")
     return out
@@ -67,7 +67,7 @@ def memory(a):
 
 def efficiency(a):
     out = {}
-    for g in GRIPS:
+    for g in a.grips:
         data, spec = C.specimen("rt", f"rt_large_{g}", ["--size", "large", "--grips", g])
         deck = C.scene_deck(data, spec, a.eff_steps, thermo=a.eff_steps, dump_every=0)
         alt = C.alternate({"np1": lambda: C.run_lmp(deck, f"grips_eff_{g}_np1", 1),
@@ -81,7 +81,7 @@ def efficiency(a):
                       cpu_s_np1=cpu1, cpu_s_np2_sum=cpu2, cpu_efficiency=cpu1 / cpu2,
                       comm_pct_np2=b2["sections"].get("Comm", {}).get("pct"), nghost_np2=b2.get("nghost"),
                       runs={k: [dict(loop_s=r["loop_s"], busy_before=r.get("busy_before"), cpu_s=r.get("cpu_s"))
-                                for r in alt[k]["runs"]] for k in alt})
+                                for r in alt[k]["runs"]] for k in alt}, machine=C.machine_info())
         C.log(f"RATIOS grips {g}: efficiency np2 {out[g]['efficiency']:.3f} (median "
               f"{out[g]['median_efficiency']:.3f}, CPU time {out[g]['cpu_efficiency']:.3f})")
     return out
@@ -93,6 +93,7 @@ def main():
     ap.add_argument("--mem-steps", type=int, default=1000)
     ap.add_argument("--eff-steps", type=int, default=2000)
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--grips", nargs="+", choices=["fix", "bonds"], default=["fix", "bonds"])
     ap.add_argument("--skip-memory", action="store_true")
     ap.add_argument("--skip-efficiency", action="store_true")
     a = ap.parse_args()
@@ -100,10 +101,10 @@ def main():
     res = json.loads(path.read_text()) if path.exists() else {}
     res.update(machine=C.machine_info(), args=vars(a))
     if not a.skip_memory:
-        res["memory"] = memory(a)
+        res["memory"] = {**res.get("memory", {}), **memory(a)}
         C.save("grips", res)
     if not a.skip_efficiency:
-        res["efficiency"] = efficiency(a)
+        res["efficiency"] = {**res.get("efficiency", {}), **efficiency(a)}
         C.save("grips", res)
 
 
