@@ -12,7 +12,8 @@ order):
   (both loading points, 1e-9 of the peak) and the broken walls (same set, steps, mechanisms);
 * restart: read_restart continues the run as the run that wrote the file does;
 * memory: no special list of the loading points' length (max special 3, not the ties);
-* bad input: each a LAMMPS ERROR naming the problem.
+* bad input: each a LAMMPS ERROR naming the problem; the deck refuses a specimen written
+  for the other grips and an unknown -var grips.
 """
 import json
 import re
@@ -23,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import LMP, run_lmp
+from conftest import LMP, copy_examples, run_lmp
 from rt_runs import differences, finish_rt, start_rt
 
 REPO = Path(__file__).resolve().parents[2]
@@ -240,3 +241,17 @@ def test_bad_input_is_an_error(specs, case):
 def test_bad_simulation_is_an_error(tmp_path, dim, style, box, msg):
     r = run_lmp(TINY.format(dim=dim, style=style, box=box), tmp_path, check=False, timeout=60)
     assert r.returncode == 1 and any(msg in e for e in r.errors()), r.text[-2000:]
+
+
+@pytest.mark.parametrize("grips, msg", [
+    ("fix", "rt_small.data was written for the other grips"),
+    ("ties", "-var grips must be fix or bonds, not ties"),
+])
+def test_deck_refuses_the_other_grips(tmp_path, specs, grips, msg):
+    """The deck on a specimen with tie bonds (-var spec) and -var grips fix stops before
+    read_data, as does an unknown -var grips."""
+    d = copy_examples(tmp_path, ["rt_tension"]) / "rt_tension"
+    for ext in ("data", "json", "vars"):
+        (d / f"rt_small.{ext}").write_bytes((specs / f"bonds.{ext}").read_bytes())
+    r = run_lmp("include in.rt_tension\n", d, check=False, timeout=120, var={"spec": "rt_small", "grips": grips})
+    assert r.returncode == 1 and msg in r.text and "Reading data file" not in r.text, r.text[-2000:]
