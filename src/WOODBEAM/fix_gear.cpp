@@ -10,9 +10,8 @@
    the acceleration, jerk and snap of x, y and theta, plus theta itself
    (continuous, not wrapped). The quaternion follows theta after the predictor
    (for the force computation) and after the corrector (for output): derived
-   from theta with cos/sin (rotation exact, the default), or turned by the
-   increment of theta (rotation series, planar_rotation.h) and derived exactly
-   every QUAT_RESYNC_EVERY steps.
+   from theta by the series of cos/sin (rotation series, the default, no libm call,
+   planar_rotation.h) or by libm's cos/sin (rotation exact, the reference).
    Only owned atoms are touched: no ghost communication is needed beyond the
    atom style's own (comm_modify vel yes sends omega and quat to ghosts).
 ------------------------------------------------------------------------- */
@@ -61,14 +60,12 @@ static inline void drag_and_2d(double *v, double *f, double *omega, double *torq
   }
 }
 
-// the quaternion of theta after a step from th0: exact (cos, sin of theta/2), or the
-// previous one turned by theta - th0 (the increment theta got, its rounding included;
-// no libm call unless the increment is large)
-static inline void update_quat(double *q, double theta, double th0, bool exact)
+// the quaternion of theta: libm's cos, sin of theta/2 (exact), or their series
+static inline void update_quat(double *q, double theta, bool exact)
 {
   if (exact) WoodBeam::quat_from_theta(theta, q);
   else
-    WoodBeam::quat_advance(q, theta - th0, theta);
+    WoodBeam::quat_from_theta_series(theta, q);
 }
 
 static constexpr double RUNAWAY = 1.0;    // max |v| dt / radius and |omega| dt per step
@@ -102,7 +99,7 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gstate(nullptr), gflag(nullptr), inertia(0.5), check_every(100),
     start_mode(START_ZERO), omega_max_user(0.0), omega_max(0.0), dtcrit(0.0),
     omega_source("none"), ftm2v(1.0), damp_flag(0), gamma_t(0.0), gamma_r(0.0),
-    damp_group(nullptr), damp_groupbit(0), flag2d(0), rotation_exact(1)
+    damp_group(nullptr), damp_groupbit(0), flag2d(0), rotation_exact(0)
 {
   if (domain->dimension != 2)
     error->all(FLERR, "Fix gear requires a 2d simulation (dimension 2), this one is {}d",
@@ -328,7 +325,7 @@ void FixGear::init_atom(int i)
   s[AY] = f[1] * ftm2v / m;
   s[BX] = s[BY] = s[CX] = s[CY] = 0.0;
   s[TH] = WoodBeam::theta_from_quat(atom->quat[i]);
-  WoodBeam::quat_from_theta(s[TH], atom->quat[i]);    // unit, and the start of the series
+  WoodBeam::quat_from_theta(s[TH], atom->quat[i]);    // unit
   s[TA] = atom->torque[i][2] * ftm2v / (inertia * m * r * r);
   s[TB] = s[TC] = 0.0;
   gflag[i] = (start_mode == START_JERK) ? 1 : 2;
@@ -354,9 +351,8 @@ void FixGear::initial_integrate(int /*vflag*/)
     if (gflag[i] == 0) init_atom(i);
     Gear::predict(k, x[i][0], v[i][0], s[AX], s[BX], s[CX]);
     Gear::predict(k, x[i][1], v[i][1], s[AY], s[BY], s[CY]);
-    const double th0 = s[TH];
     Gear::predict(k, s[TH], omega[i][2], s[TA], s[TB], s[TC]);
-    update_quat(quat[i], s[TH], th0, exact);
+    update_quat(quat[i], s[TH], exact);
   }
 }
 
@@ -380,10 +376,7 @@ void FixGear::final_integrate()
   const int damp_bit = damp_groupbit;
   const int twod = flag2d;
   const double gt = gamma_t, gr = gamma_r;
-  // the quaternion from theta exactly every QUAT_RESYNC_EVERY steps (bounds the drift
-  // of the series), else turned by the step's increment of theta
-  const int exact =
-      rotation_exact || (update->ntimestep % WoodBeam::QUAT_RESYNC_EVERY == 0);
+  const int exact = rotation_exact;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -396,7 +389,6 @@ void FixGear::final_integrate()
     const double ax = f[i][0] * minv;
     const double ay = f[i][1] * minv;
     const double at = torque[i][2] * minv / (inertia * radius[i] * radius[i]);
-    const double th0 = s[TH];
     if (gflag[i] == 1) {
       Gear::start_jerk(k, ax, x[i][0], v[i][0], s[AX], s[BX]);
       Gear::start_jerk(k, ay, x[i][1], v[i][1], s[AY], s[BY]);
@@ -406,7 +398,7 @@ void FixGear::final_integrate()
     Gear::correct(k, ax, x[i][0], v[i][0], s[AX], s[BX], s[CX]);
     Gear::correct(k, ay, x[i][1], v[i][1], s[AY], s[BY], s[CY]);
     Gear::correct(k, at, s[TH], omega[i][2], s[TA], s[TB], s[TC]);
-    update_quat(quat[i], s[TH], th0, exact);
+    update_quat(quat[i], s[TH], exact);
   }
 
   // check every step at the start of a run and whenever dt is above the estimate:

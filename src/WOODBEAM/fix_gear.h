@@ -68,7 +68,7 @@ class FixGear : public Fix {
   char *damp_group;          // group of the damped atoms (nullptr = fix group)
   int damp_groupbit;
   int flag2d;                // 1 = zero v_z, f_z, omega_x,y, torque_x,y (fix enforce2d)
-  int rotation_exact;        // 1 = quaternion from cos/sin of theta every update (reference)
+  int rotation_exact;        // 1 = quaternion from libm cos/sin of theta (reference), 0 = series
 
   double *state(int i) { return gstate + (bigint) i * NVAL; }
   int parse_keyword(int, int, char **);

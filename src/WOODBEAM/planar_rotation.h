@@ -3,8 +3,8 @@
    and the unit quaternion of atom style bpm/sphere that stores it,
        q = (cos(theta/2), 0, 0, sin(theta/2)).
    Pure functions (no LAMMPS), used by fix gear and the C++ unit tests. fix gear
-   integrates theta (continuous, not wrapped) and keeps q following it (turned by the
-   increments of theta, or derived from it); q and -q are the same rotation, so theta
+   integrates theta (continuous, not wrapped) and derives q from it at every update
+   (by libm's cos and sin, or by the series below); q and -q are the same rotation, so theta
    is recovered from q only up to a multiple of 2 pi.
 ------------------------------------------------------------------------- */
 
@@ -32,47 +32,52 @@ inline double theta_from_quat(const double q[4])
   return 2.0 * std::atan2(q[3], q[0]);
 }
 
-/* ---- the quaternion advanced by the small rotation of one step, no libm call ----
-   fix gear turns q by the increment d of theta of each predictor and corrector:
-   q <- q (cos d/2, 0, 0, sin d/2). For |d/2| <= SMALL_HALF_ANGLE the cosine and sine
-   are Taylor polynomials exact to round-off (first omitted terms h^8/8! and h^7/7!:
-   relative 1.7e-19 and 7e-19 at the bound; short: the Horner chain is the cost
-   of the update), and the product is written
-   as q + q (cos h - 1, sin h) so that only the last addition rounds at the size of q.
-   Each turn adds ~1 ulp of phase and norm error (a random walk, measured in
-   test_planar_rotation); fix gear re-derives q from theta exactly every
-   QUAT_RESYNC_EVERY steps and whenever an increment is above the bound. */
+/* ---- the quaternion of theta without a libm call (fix gear rotation series) ----
+   h = theta/2 is reduced to r = h - n pi/2, |r| <= pi/4, with pi/2 in three 33-bit
+   pieces (Cody-Waite: n * piece is exact for |n| < 2^20), and cos r, sin r are their
+   Taylor polynomials to r^16 and r^17 (first omitted terms r^18/18! and r^19/19!:
+   < 3e-18 relative at pi/4); the quadrant n mod 4 swaps and signs them. The result is
+   libm's to 1-2 ulp, and a function of theta alone, as libm's is: nothing accumulates
+   from step to step, so q depends on the trajectory only through theta (an increment
+   turned into q would carry its own round-off, which the beam loop's rounding turns
+   into decomposition-dependent forces; test_stress np4 = np1). Branch-free except
+   for |h| > SERIES_MAX_HALF_ANGLE or a non-finite theta, which take libm's path. */
 
-constexpr double SMALL_HALF_ANGLE = 1.0 / 256.0;
-constexpr int QUAT_RESYNC_EVERY = 1000;
+constexpr double SERIES_MAX_HALF_ANGLE = 524288.0;    // 2^19: |n| < 2^19
 
-// cos h - 1 and sin h for |h| <= SMALL_HALF_ANGLE (Horner form of the Taylor series)
-inline void small_angle_cm1_sin(double h, double &cm1, double &sn)
+// cos r and sin r for |r| <= pi/4 (Horner form of the Taylor series in x = r^2)
+inline void cos_sin_reduced(double r, double &c, double &s)
 {
-  const double h2 = h * h;
-  cm1 = -h2 * (1.0 / 2.0 - h2 * (1.0 / 24.0 - h2 * (1.0 / 720.0)));
-  sn = h * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0)));
+  const double x = r * r;
+  c = 1.0 + x * (-1.0 / 2 + x * (1.0 / 24 + x * (-1.0 / 720 + x * (1.0 / 40320 +
+      x * (-1.0 / 3628800 + x * (1.0 / 479001600 + x * (-1.0 / 87178291200.0 +
+      x * (1.0 / 20922789888000.0))))))));
+  s = r + r * x * (-1.0 / 6 + x * (1.0 / 120 + x * (-1.0 / 5040 + x * (1.0 / 362880 +
+      x * (-1.0 / 39916800 + x * (1.0 / 6227020800.0 + x * (-1.0 / 1307674368000.0 +
+      x * (1.0 / 355687428096000.0))))))));
 }
 
-// q turned further by dtheta about z; false (q untouched) if |dtheta/2| is above the
-// bound of the series (or not finite)
-inline bool quat_turn_small(double q[4], double dtheta)
+// the quaternion of the rotation by theta about z, as quat_from_theta() to 1-2 ulp
+inline void quat_from_theta_series(double theta, double q[4])
 {
-  const double h = 0.5 * dtheta;
-  if (!(std::fabs(h) <= SMALL_HALF_ANGLE)) return false;
-  double cm1, sn;
-  small_angle_cm1_sin(h, cm1, sn);
-  const double q0 = q[0], q3 = q[3];
-  q[0] = q0 + (q0 * cm1 - q3 * sn);
-  q[3] = q3 + (q3 * cm1 + q0 * sn);
-  return true;
-}
-
-// q of the node whose angle went from theta - dtheta to theta: turned by dtheta if that
-// is small, else derived exactly from theta (rare: large steps of the rotation)
-inline void quat_advance(double q[4], double dtheta, double theta)
-{
-  if (!quat_turn_small(q, dtheta)) quat_from_theta(theta, q);
+  const double h = 0.5 * theta;
+  if (!(std::fabs(h) <= SERIES_MAX_HALF_ANGLE)) {
+    quat_from_theta(theta, q);
+    return;
+  }
+  constexpr double TWO_OVER_PI = 0.63661977236758134308;
+  constexpr double ROUND = 6755399441055744.0;    // 1.5 * 2^52: adding it rounds to an integer
+  constexpr double P1 = 0x1.921fb544p+0, P2 = 0x1.0b4611a6p-34, P3 = 0x1.3198a2ep-69;
+  const double n = (h * TWO_OVER_PI + ROUND) - ROUND;
+  const double r = ((h - n * P1) - n * P2) - n * P3;
+  double c, s;
+  cos_sin_reduced(r, c, s);
+  const int k = static_cast<int>(n) & 3;    // n mod 4, also for n < 0
+  const double sa = (k & 1) ? c : s, ca = (k & 1) ? s : c;
+  q[0] = ((k + 1) & 2) ? -ca : ca;
+  q[1] = 0.0;
+  q[2] = 0.0;
+  q[3] = (k & 2) ? -sa : sa;
 }
 
 // q (or -q) is the quaternion of theta to 1e-12 (in the sum of the component differences)

@@ -103,7 +103,7 @@ TEST(PlanarRotation, FollowQuatKeepsThetaContinuous)
   }
 }
 
-/* ---- the quaternion turned by the small increments of theta (no libm call) ---- */
+/* ---- the quaternion from the series of cos and sin (no libm call) ---- */
 
 namespace {
 
@@ -115,149 +115,94 @@ double ulps(double a, double b)
   return std::fabs(a - b) / u;
 }
 
-// the half angles of the series tests: a grid over the whole range, both bounds, tiny ones
-std::vector<double> half_angles()
+// the angles of the series tests: a fine grid over several turns, the quadrant
+// boundaries (multiples of pi/2 in h = theta/2) and their neighbours, tiny angles, and
+// large ones up to the bound of the reduction
+std::vector<double> series_angles()
 {
-  std::vector<double> h;
-  const int n = 200000;
-  for (int k = -n; k <= n; k++) h.push_back(SMALL_HALF_ANGLE * k / n);
-  for (double a : {1e-300, 1e-20, 1e-12, 1e-8, 1e-5, 1e-3, std::nextafter(SMALL_HALF_ANGLE, 0.0)}) {
-    h.push_back(a);
-    h.push_back(-a);
+  std::vector<double> t;
+  const int n = 400000;
+  for (int k = -n; k <= n; k++) t.push_back(8.0 * PI * k / n);
+  for (int m = -16; m <= 16; m++)
+    for (double a : {m * PI, std::nextafter(m * PI, INFINITY), std::nextafter(m * PI, -INFINITY),
+                     (m + 0.5) * PI})
+      t.push_back(a);
+  for (double a : {1e-300, 1e-20, 1e-12, 1e-8, 2e-8, 1e-5, 1e-3, 12345.678, 1e5, 1.04e6}) {
+    t.push_back(a);
+    t.push_back(-a);
   }
-  return h;
-}
-
-// a reproducible random walk of theta with increments of mixed sizes (1e-8 .. 6e-3 rad, below the bound of the series)
-struct Walk {
-  unsigned long long s = 88172645463325252ULL;
-  double uniform()    // (0, 1)
-  {
-    s ^= s << 13;
-    s ^= s >> 7;
-    s ^= s << 17;
-    return ((s >> 11) + 0.5) / 9007199254740992.0;
-  }
-  double step() { return (uniform() - 0.5) * std::pow(10.0, -8.0 + 5.8 * uniform()); }
-};
-
-double quat_error(const double q[4], double theta)
-{
-  double e[4];
-  quat_from_theta(theta, e);
-  return std::fmax(std::fabs(q[0] - e[0]), std::fabs(q[3] - e[3]));
+  return t;
 }
 
 }    // namespace
 
-// the series give cos h and sin h to round-off over |h| <= SMALL_HALF_ANGLE: sin h and
-// 1 + (cos h - 1) within 1 ulp of std::sin, std::cos; cos h - 1 within 4 ulps of the
-// independent -2 sin^2(h/2)
-TEST(PlanarRotation, SmallAngleSeriesExactToRoundOff)
+// the series quaternion is libm's to round-off: within 2 ulps of cos and sin of theta/2
+// where they are above 1e-3 (near their zeros, within 2 ulps of 1 in absolute terms:
+// the reduction of h is exact to ~1e-31), and exactly (1, 0, 0, h) for tiny theta
+TEST(PlanarRotation, SeriesQuaternionIsLibmsToRoundOff)
 {
-  double worst_s = 0.0, worst_c = 0.0, worst_cm1 = 0.0;
-  for (double h : half_angles()) {
-    double cm1, sn;
-    small_angle_cm1_sin(h, cm1, sn);
-    worst_s = std::fmax(worst_s, ulps(sn, std::sin(h)));
-    worst_c = std::fmax(worst_c, ulps(1.0 + cm1, std::cos(h)));
-    const double s2 = std::sin(0.5 * h);
-    if (s2 != 0.0) worst_cm1 = std::fmax(worst_cm1, ulps(cm1, -2.0 * s2 * s2));
-  }
-  std::printf("max error in ulps: sin %.2f, cos %.2f, cos-1 %.2f\n", worst_s, worst_c, worst_cm1);
-  EXPECT_LE(worst_s, 1.0);
-  EXPECT_LE(worst_c, 1.0);
-  EXPECT_LE(worst_cm1, 4.0);
-}
-
-// one turn composes rotations: q(theta) turned by d is q(theta + d) to 2 ulps of 1,
-// and keeps q[1] = q[2] = 0
-TEST(PlanarRotation, TurnComposesRotations)
-{
-  Walk w;
-  for (int k = 0; k < 100000; k++) {
-    const double theta = 40.0 * (w.uniform() - 0.5);
-    const double d = 2.0 * SMALL_HALF_ANGLE * (2.0 * w.uniform() - 1.0);
-    double q[4];
-    quat_from_theta(theta, q);
-    ASSERT_TRUE(quat_turn_small(q, d));
-    // reference: the angle addition formulas with libm's cos, sin of d/2
-    double r[4];
-    quat_from_theta(theta, r);
-    const double c = std::cos(0.5 * d), s = std::sin(0.5 * d);
-    const double e0 = r[0] * c - r[3] * s, e3 = r[0] * s + r[3] * c;
-    EXPECT_NEAR(q[0], e0, 4.5e-16);
-    EXPECT_NEAR(q[3], e3, 4.5e-16);
+  double worst_rel = 0.0, worst_abs = 0.0;
+  for (double th : series_angles()) {
+    double q[4], e[4];
+    quat_from_theta_series(th, q);
+    quat_from_theta(th, e);
     EXPECT_EQ(q[1], 0.0);
     EXPECT_EQ(q[2], 0.0);
+    for (int c : {0, 3}) {
+      if (std::fabs(e[c]) > 1e-3) worst_rel = std::fmax(worst_rel, ulps(q[c], e[c]));
+      worst_abs = std::fmax(worst_abs, std::fabs(q[c] - e[c]));
+    }
+  }
+  std::printf("series quaternion vs libm: max %.2f ulps (|component| > 1e-3), max abs %.3g\n",
+              worst_rel, worst_abs);
+  EXPECT_LE(worst_rel, 2.0);
+  EXPECT_LE(worst_abs, 2.3e-16);
+  for (double th : {1e-300, 1e-20, 1e-12, 1e-9, 1e-8}) {
+    double q[4];
+    quat_from_theta_series(th, q);
+    EXPECT_EQ(q[0], 1.0) << th;    // as cos(h) rounds: the beam loop then multiplies exactly
+    EXPECT_EQ(q[3], 0.5 * th) << th;
   }
 }
 
-// the resync trigger: above the bound of the series (or not finite) quat_turn_small
-// leaves q alone and quat_advance derives q exactly from theta; below it quat_advance
-// is the series
-TEST(PlanarRotation, LargeIncrementResyncsExactly)
+// the quadrant logic: q(theta + 2 pi) = -q(theta) and q(theta + 4 pi) = q(theta) to round-off,
+// the norm is 1 to 2 ulps, and theta_from_quat returns theta over (-pi, pi]
+TEST(PlanarRotation, SeriesQuaternionPeriodsAndNorm)
 {
-  const double theta = 2.3;
-  for (double d : {2.0 * std::nextafter(SMALL_HALF_ANGLE, 1.0), 0.5, -3.0, 40.0, (double) NAN, (double) INFINITY}) {
-    double q[4] = {0.6, 0.0, 0.0, 0.8};
-    EXPECT_FALSE(quat_turn_small(q, d)) << d;
-    EXPECT_EQ(q[0], 0.6);
-    EXPECT_EQ(q[3], 0.8);
-    quat_advance(q, d, theta);
-    double e[4];
-    quat_from_theta(theta, e);
-    EXPECT_EQ(q[0], e[0]) << d;
-    EXPECT_EQ(q[3], e[3]) << d;
-  }
-  for (double d : {2.0 * SMALL_HALF_ANGLE, -2.0 * SMALL_HALF_ANGLE, 1e-3, 0.0}) {
-    double q[4] = {0.6, 0.0, 0.0, 0.8}, p[4] = {0.6, 0.0, 0.0, 0.8};
-    EXPECT_TRUE(quat_turn_small(p, d)) << d;
-    quat_advance(q, d, theta);
-    EXPECT_EQ(q[0], p[0]) << d;
-    EXPECT_EQ(q[3], p[3]) << d;
+  for (double th : angles()) {
+    double q[4], p[4], r[4];
+    quat_from_theta_series(th, q);
+    quat_from_theta_series(th + 2.0 * PI, p);
+    quat_from_theta_series(th + 4.0 * PI, r);
+    EXPECT_NEAR(p[0], -q[0], 2e-15) << th;
+    EXPECT_NEAR(p[3], -q[3], 2e-15) << th;
+    EXPECT_NEAR(r[0], q[0], 3e-15) << th;
+    EXPECT_NEAR(r[3], q[3], 3e-15) << th;
+    EXPECT_NEAR(q[0] * q[0] + q[3] * q[3], 1.0, 4.5e-16) << th;
+    EXPECT_NEAR(theta_from_quat(q), th, 1e-15 + 4e-16 * std::fabs(th)) << th;
+    EXPECT_TRUE(quat_matches(th, q)) << th;
   }
 }
 
-// long random walks of theta (the increment fed in is the one theta got, as in fix gear):
-// the turned q stays the quaternion of theta to a random walk of round-off, far below
-// the 1e-12 of quat_matches (a user's change between runs) after the QUAT_RESYNC_EVERY
-// steps (2 turns each) between exact resyncs, and still after 1e6 steps without any
-TEST(PlanarRotation, TurnedQuatFollowsThetaOverLongWalks)
+// beyond the bound of the reduction, and for a non-finite theta, libm's path: the same bits
+TEST(PlanarRotation, SeriesFallsBackToLibmOutsideItsRange)
 {
-  Walk w;
-  double theta = 0.3, q[4];
-  quat_from_theta(theta, q);
-  double worst_resync = 0.0, worst_norm = 0.0;
-  const int nturn = 2000000;
-  for (int k = 1; k <= nturn; k++) {
-    const double th0 = theta;
-    theta += w.step();
-    quat_advance(q, theta - th0, theta);
-    if (k % (2 * QUAT_RESYNC_EVERY) == 0) {
-      worst_resync = std::fmax(worst_resync, quat_error(q, theta));
-      worst_norm = std::fmax(worst_norm, std::fabs(q[0] * q[0] + q[3] * q[3] - 1.0));
+  for (double th : {2.0 * std::nextafter(SERIES_MAX_HALF_ANGLE, INFINITY), -3e6, 1e12, 1e300,
+                    (double) NAN, (double) INFINITY, -(double) INFINITY}) {
+    double q[4], e[4];
+    quat_from_theta_series(th, q);
+    quat_from_theta(th, e);
+    for (int c = 0; c < 4; c++) {
+      if (std::isnan(e[c])) EXPECT_TRUE(std::isnan(q[c])) << th;
+      else
+        EXPECT_EQ(q[c], e[c]) << th;
     }
   }
-  const double end = quat_error(q, theta);
-  std::printf("theta %.3f after %d turns: |q - q(theta)| = %.3g at the end, max %.3g at the "
-              "resync steps; max ||q|^2 - 1| %.3g\n",
-              theta, nturn, end, worst_resync, worst_norm);
-  EXPECT_LT(end, 1e-12);
-  EXPECT_LT(worst_norm, 1e-12);
-  EXPECT_TRUE(quat_matches(theta, q));
-  // between resyncs (fresh start every QUAT_RESYNC_EVERY steps)
-  double worst_interval = 0.0;
-  for (int r = 0; r < 200; r++) {
-    quat_from_theta(theta, q);
-    for (int k = 0; k < 2 * QUAT_RESYNC_EVERY; k++) {
-      const double th0 = theta;
-      theta += w.step();
-      quat_advance(q, theta - th0, theta);
-    }
-    worst_interval = std::fmax(worst_interval, quat_error(q, theta));
-  }
-  std::printf("max |q - q(theta)| after %d turns from an exact q: %.3g\n", 2 * QUAT_RESYNC_EVERY,
-              worst_interval);
-  EXPECT_LT(worst_interval, 2e-14);
+  // and just inside the bound, the series: within 2 ulps of 1 of libm's
+  double q[4], e[4];
+  const double th = 2.0 * SERIES_MAX_HALF_ANGLE;
+  quat_from_theta_series(th, q);
+  quat_from_theta(th, e);
+  EXPECT_NEAR(q[0], e[0], 2.3e-16);
+  EXPECT_NEAR(q[3], e[3], 2.3e-16);
 }

@@ -1,10 +1,10 @@
-"""fix gear `rotation series` (the quaternion turned by the small increment of
-theta, no cos/sin per atom-step) against `rotation exact` (derived from cos, sin of
-theta at every update, the former behaviour): the same trajectories to round-off on a
-vibrating, drifting Timoshenko honeycomb over 2500 steps (1e-11 of the size) (across the exact resyncs of
-the series at steps 1000 and 2000), and free spins whose increments are below and
-above the bound of the series. The restart, split-run and MPI tests of
-test_gear_lattice.py and the `set quat` test of test_gear.py run with the default.
+"""fix gear `rotation series` (the default: the quaternion from the series of cos and
+sin of theta/2, no libm call per atom-step) against `rotation exact` (libm's cos, sin
+at every update, the reference): the same trajectories to round-off on a vibrating,
+drifting Timoshenko honeycomb over 2500 steps (1e-11 of the size), and free spins
+through many turns (theta up to 1000 rad). The restart, split-run and MPI tests of
+test_gear_lattice.py, the `set quat` test of test_gear.py and the np4 = np1 test of
+test_stress.py run with the default.
 """
 import math
 
@@ -40,9 +40,9 @@ def test_series_and_exact_give_the_same_lattice_trajectory(lmp):
 
 @pytest.mark.parametrize("omega", [0.5, 40.0])
 def test_free_spin_theta_and_quaternion(lmp, omega):
-    """A free node spinning at omega (dt 0.01): increments 0.005 rad use the series,
-    0.4 rad (above the bound 2/256) the exact resync; theta = omega t and the quaternion
-    is (cos, sin) of theta/2 to round-off, the same in both modes."""
+    """A free node spinning at omega (dt 0.01, 25 time units: theta = 12.5 and 1000 rad,
+    0.005 and 0.4 rad per step): theta = omega t and the quaternion is unit to round-off,
+    the same angle in both modes."""
     out = {}
     for rot in ("series", "exact"):
         (lmp.dir / "pair.data").write_text(PAIR_DATA.format(x2=R0))
