@@ -335,24 +335,42 @@ void FixGear::init_atom(int i)
 
 void FixGear::initial_integrate(int /*vflag*/)
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **omega = atom->omega;
-  double **quat = atom->quat;
   int *mask = atom->mask;
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
+  // atoms new to the fix start from their forces (the first step of a run, created atoms)
+  for (int i = 0; i < nlocal; i++)
+    if ((mask[i] & groupbit) && gflag[i] == 0) init_atom(i);
+  if (nlocal == 0) return;
+
   const Gear::Coeffs k = gk;
   const int exact = rotation_exact;
-
+  // LAMMPS' per-atom vectors are contiguous: flat, non-aliasing pointers, and each
+  // node's state in locals, so that the compiler keeps it in registers
+  double *__restrict X = atom->x[0], *__restrict V = atom->v[0], *__restrict W = atom->omega[0];
+  double *__restrict Q = atom->quat[0], *__restrict G = gstate;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    double *s = state(i);
-    if (gflag[i] == 0) init_atom(i);
-    Gear::predict(k, x[i][0], v[i][0], s[AX], s[BX], s[CX]);
-    Gear::predict(k, x[i][1], v[i][1], s[AY], s[BY], s[CY]);
-    Gear::predict(k, s[TH], omega[i][2], s[TA], s[TB], s[TC]);
-    update_quat(quat[i], s[TH], exact);
+    double *__restrict s = G + (bigint) i * NVAL;
+    double x = X[3 * i], y = X[3 * i + 1], vx = V[3 * i], vy = V[3 * i + 1];
+    double th = s[TH], w = W[3 * i + 2];
+    double ax = s[AX], bx = s[BX], ay = s[AY], by = s[BY], ta = s[TA], tb = s[TB];
+    Gear::predict(k, x, vx, ax, bx, s[CX]);
+    Gear::predict(k, y, vy, ay, by, s[CY]);
+    Gear::predict(k, th, w, ta, tb, s[TC]);
+    X[3 * i] = x;
+    X[3 * i + 1] = y;
+    V[3 * i] = vx;
+    V[3 * i + 1] = vy;
+    W[3 * i + 2] = w;
+    s[AX] = ax;
+    s[BX] = bx;
+    s[AY] = ay;
+    s[BY] = by;
+    s[TH] = th;
+    s[TA] = ta;
+    s[TB] = tb;
+    update_quat(Q + 4 * i, th, exact);
   }
 }
 
@@ -360,83 +378,111 @@ void FixGear::initial_integrate(int /*vflag*/)
 
 void FixGear::final_integrate()
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
-  double **quat = atom->quat;
-  double *rmass = atom->rmass;
-  double *radius = atom->radius;
+  // check every step at the start of a run and whenever dt is above the estimate:
+  // a fast blow-up would otherwise be reported by LAMMPS as missing bond atoms
+  const bool check = check_every &&
+      (update->ntimestep % check_every == 0 || update->ntimestep - update->beginstep <= check_every ||
+       (dtcrit > 0.0 && update->dt > dtcrit));
+  if (!check) {
+    correct_all<false>(nullptr);
+    return;
+  }
+  double local[2] = {0.0, 0.0};    // non-finite count, max squared runaway ratio
+  correct_all<true>(local);
+  check_blowup(local);
+}
+
+/* ----------------------------------------------------------------------
+   the corrector of every atom of the group, after the drag and the 2d constraint;
+   CHECK: also the blow-up measures of check_blowup() (in the same pass)
+------------------------------------------------------------------------- */
+
+template <bool CHECK> void FixGear::correct_all(double *local)
+{
   int *mask = atom->mask;
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
+  if (nlocal == 0) return;
   const Gear::Coeffs k = gk;
   const int damp = damp_flag;
   const int damp_bit = damp_groupbit;
   const int twod = flag2d;
-  const double gt = gamma_t, gr = gamma_r;
+  const double gt = gamma_t, gr = gamma_r, dt2 = update->dt * update->dt;
   const int exact = rotation_exact;
+  double *__restrict X = atom->x[0], *__restrict V = atom->v[0], *__restrict F = atom->f[0];
+  double *__restrict W = atom->omega[0], *__restrict T = atom->torque[0];
+  double *__restrict Q = atom->quat[0], *__restrict G = gstate;
+  const double *__restrict rmass = atom->rmass, *__restrict radius = atom->radius;
+  double nonfinite = 0.0, runaway2 = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     // the drag of fix viscous and viscous/sphere on the predicted velocities, and the
     // constraint of fix enforce2d, in that order: the same operations those fixes do in
     // post_force, here after every post_force fix, in this one pass over the atoms
-    drag_and_2d(v[i], f[i], omega[i], torque[i], damp && (mask[i] & damp_bit), gt, gr, twod);
-    double *s = state(i);
+    drag_and_2d(V + 3 * i, F + 3 * i, W + 3 * i, T + 3 * i, damp && (mask[i] & damp_bit), gt, gr,
+                twod);
+    double *__restrict s = G + (bigint) i * NVAL;
     const double minv = ftm2v / rmass[i];
-    const double ax = f[i][0] * minv;
-    const double ay = f[i][1] * minv;
-    const double at = torque[i][2] * minv / (inertia * radius[i] * radius[i]);
+    const double ax = F[3 * i] * minv;
+    const double ay = F[3 * i + 1] * minv;
+    const double at = T[3 * i + 2] * minv / (inertia * radius[i] * radius[i]);
+    double x = X[3 * i], y = X[3 * i + 1], vx = V[3 * i], vy = V[3 * i + 1];
+    double th = s[TH], w = W[3 * i + 2];
+    double sx[3] = {s[AX], s[BX], s[CX]}, sy[3] = {s[AY], s[BY], s[CY]};
+    double st[3] = {s[TA], s[TB], s[TC]};
     if (gflag[i] == 1) {
-      Gear::start_jerk(k, ax, x[i][0], v[i][0], s[AX], s[BX]);
-      Gear::start_jerk(k, ay, x[i][1], v[i][1], s[AY], s[BY]);
-      Gear::start_jerk(k, at, s[TH], omega[i][2], s[TA], s[TB]);
+      Gear::start_jerk(k, ax, x, vx, sx[0], sx[1]);
+      Gear::start_jerk(k, ay, y, vy, sy[0], sy[1]);
+      Gear::start_jerk(k, at, th, w, st[0], st[1]);
       gflag[i] = 2;
     }
-    Gear::correct(k, ax, x[i][0], v[i][0], s[AX], s[BX], s[CX]);
-    Gear::correct(k, ay, x[i][1], v[i][1], s[AY], s[BY], s[CY]);
-    Gear::correct(k, at, s[TH], omega[i][2], s[TA], s[TB], s[TC]);
-    update_quat(quat[i], s[TH], exact);
+    Gear::correct(k, ax, x, vx, sx[0], sx[1], sx[2]);
+    Gear::correct(k, ay, y, vy, sy[0], sy[1], sy[2]);
+    Gear::correct(k, at, th, w, st[0], st[1], st[2]);
+    X[3 * i] = x;
+    X[3 * i + 1] = y;
+    V[3 * i] = vx;
+    V[3 * i + 1] = vy;
+    W[3 * i + 2] = w;
+    s[AX] = sx[0];
+    s[BX] = sx[1];
+    s[CX] = sx[2];
+    s[AY] = sy[0];
+    s[BY] = sy[1];
+    s[CY] = sy[2];
+    s[TH] = th;
+    s[TA] = st[0];
+    s[TB] = st[1];
+    s[TC] = st[2];
+    update_quat(Q + 4 * i, th, exact);
+    if (CHECK) {
+      if (!std::isfinite(x + y + vx + vy + w + th)) {
+        nonfinite += 1.0;
+        continue;
+      }
+      const double rv2 = (vx * vx + vy * vy) * dt2 / (radius[i] * radius[i]);
+      runaway2 = MAX(runaway2, MAX(rv2, w * w * dt2));
+    }
   }
-
-  // check every step at the start of a run and whenever dt is above the estimate:
-  // a fast blow-up would otherwise be reported by LAMMPS as missing bond atoms
-  if (check_every &&
-      (update->ntimestep % check_every == 0 || update->ntimestep - update->beginstep <= check_every ||
-       (dtcrit > 0.0 && update->dt > dtcrit)))
-    check_blowup();
+  if (CHECK) {
+    local[0] = nonfinite;
+    local[1] = runaway2;
+  }
 }
 
 /* ----------------------------------------------------------------------
    non-finite state or runaway: a node moves more than its radius, or turns by
-   more than 1 rad, in one step. One pass over the atoms and one reduction.
+   more than 1 rad, in one step. From the measures of this rank's atoms (count of
+   non-finite ones, max squared ratio), one reduction.
 ------------------------------------------------------------------------- */
 
-void FixGear::check_blowup()
+void FixGear::check_blowup(const double local[2])
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **omega = atom->omega;
-  double *radius = atom->radius;
-  int *mask = atom->mask;
-  const double dt = update->dt;
-  double local[2] = {0.0, 0.0};    // non-finite count, max runaway ratio
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double sum = x[i][0] + x[i][1] + v[i][0] + v[i][1] + omega[i][2] + state(i)[TH];
-    if (!std::isfinite(sum)) {
-      local[0] += 1.0;
-      continue;
-    }
-    const double rv = sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1]) * dt / radius[i];
-    const double rw = fabs(omega[i][2]) * dt;
-    local[1] = MAX(local[1], MAX(rv, rw));
-  }
   double all[2];
   MPI_Allreduce(&local[0], &all[0], 1, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&local[1], &all[1], 1, MPI_DOUBLE, MPI_MAX, world);
+  all[1] = sqrt(all[1]);
   if (all[0] == 0.0 && all[1] <= RUNAWAY) return;
 
   std::string what = (all[0] > 0.0)

@@ -77,7 +77,8 @@ class FixGear : public Fix {
   void damp_and_2d();
   void stability_estimate();
   void sync_theta_with_quat();
-  void check_blowup();
+  void check_blowup(const double local[2]);
+  template <bool CHECK> void correct_all(double *local);
 };
 
 }    // namespace LAMMPS_NS

@@ -36,7 +36,7 @@ inline double theta_from_quat(const double q[4])
    h = theta/2 is reduced to r = h - n pi/2, |r| <= pi/4, with pi/2 in three 33-bit
    pieces (Cody-Waite: n * piece is exact for |n| < 2^20), and cos r, sin r are their
    Taylor polynomials to r^16 and r^17 (first omitted terms r^18/18! and r^19/19!:
-   < 3e-18 relative at pi/4); the quadrant n mod 4 swaps and signs them. The result is
+   < 3e-18 relative at pi/4; shorter ones for small r); the quadrant n mod 4 swaps and signs them. The result is
    libm's to 1-2 ulp, and a function of theta alone, as libm's is: nothing accumulates
    from step to step, so q depends on the trajectory only through theta (an increment
    turned into q would carry its own round-off, which the beam loop's rounding turns
@@ -45,19 +45,36 @@ inline double theta_from_quat(const double q[4])
 
 constexpr double SERIES_MAX_HALF_ANGLE = 524288.0;    // 2^19: |n| < 2^19
 
-// cos r and sin r for |r| <= pi/4 (Horner form of the Taylor series in x = r^2)
+// cos r and sin r for |r| <= pi/4, x = r^2: cos r = 1 - x/2 + x^2 C(x) (with the rounding
+// error of 1 - x/2 added back, as fdlibm's __kernel_cos) and sin r = r + r x S(x), C and S
+// in Estrin form (short dependency chains: their latency is the cost); for |r| <= 2^-5
+// (the rotations of almost every node) to r^8 and r^7 (first omitted terms r^10/10!,
+// r^9/9!: < 3e-18 relative there), else to r^16 and r^17
 inline void cos_sin_reduced(double r, double &c, double &s)
 {
-  const double x = r * r;
-  c = 1.0 + x * (-1.0 / 2 + x * (1.0 / 24 + x * (-1.0 / 720 + x * (1.0 / 40320 +
-      x * (-1.0 / 3628800 + x * (1.0 / 479001600 + x * (-1.0 / 87178291200.0 +
-      x * (1.0 / 20922789888000.0))))))));
-  s = r + r * x * (-1.0 / 6 + x * (1.0 / 120 + x * (-1.0 / 5040 + x * (1.0 / 362880 +
-      x * (-1.0 / 39916800 + x * (1.0 / 6227020800.0 + x * (-1.0 / 1307674368000.0 +
-      x * (1.0 / 355687428096000.0))))))));
+  const double x = r * r, x2 = x * x;
+  double C, S;
+  if (std::fabs(r) <= 0.03125) {
+    C = (1.0 / 24 - x * (1.0 / 720)) + x2 * (1.0 / 40320);
+    S = (-1.0 / 6 + x * (1.0 / 120)) + x2 * (-1.0 / 5040);
+  } else {
+    const double x4 = x2 * x2;
+    C = ((1.0 / 24 - x * (1.0 / 720)) + x2 * (1.0 / 40320 - x * (1.0 / 3628800))) +
+        x4 * ((1.0 / 479001600 - x * (1.0 / 87178291200.0)) + x2 * (1.0 / 20922789888000.0));
+    S = ((-1.0 / 6 + x * (1.0 / 120)) + x2 * (-1.0 / 5040 + x * (1.0 / 362880))) +
+        x4 * ((-1.0 / 39916800 + x * (1.0 / 6227020800.0)) +
+              x2 * (-1.0 / 1307674368000.0 + x * (1.0 / 355687428096000.0)));
+  }
+  const double hx = 0.5 * x, w = 1.0 - hx;
+  c = w + (((1.0 - w) - hx) + x2 * C);
+  s = r + r * x * S;
 }
 
 // the quaternion of the rotation by theta about z, as quat_from_theta() to 1-2 ulp
+// (inlined: it is called per atom-step; libm's path out of line)
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
 inline void quat_from_theta_series(double theta, double q[4])
 {
   const double h = 0.5 * theta;
