@@ -40,8 +40,8 @@ inline double theta_from_quat(const double q[4])
    libm's to 1-2 ulp, and a function of theta alone, as libm's is: nothing accumulates
    from step to step, so q depends on the trajectory only through theta (an increment
    turned into q would carry its own round-off, which the beam loop's rounding turns
-   into decomposition-dependent forces; test_stress np4 = np1). Branch-free except
-   for |h| > SERIES_MAX_HALF_ANGLE or a non-finite theta, which take libm's path. */
+   into decomposition-dependent forces; test_stress np4 = np1). |h| <= pi/4 needs no reduction;
+   |h| > SERIES_MAX_HALF_ANGLE or a non-finite theta take libm's path. */
 
 constexpr double SERIES_MAX_HALF_ANGLE = 524288.0;    // 2^19: |n| < 2^19
 
@@ -78,6 +78,12 @@ __attribute__((always_inline))
 inline void quat_from_theta_series(double theta, double q[4])
 {
   const double h = 0.5 * theta;
+  q[1] = 0.0;
+  q[2] = 0.0;
+  if (std::fabs(h) <= 0.78539816339744830962) {    // |h| <= pi/4 (most nodes): no reduction
+    cos_sin_reduced(h, q[0], q[3]);
+    return;
+  }
   if (!(std::fabs(h) <= SERIES_MAX_HALF_ANGLE)) {
     quat_from_theta(theta, q);
     return;
@@ -92,8 +98,6 @@ inline void quat_from_theta_series(double theta, double q[4])
   const int k = static_cast<int>(n) & 3;    // n mod 4, also for n < 0
   const double sa = (k & 1) ? c : s, ca = (k & 1) ? s : c;
   q[0] = ((k + 1) & 2) ? -ca : ca;
-  q[1] = 0.0;
-  q[2] = 0.0;
   q[3] = (k & 2) ? -sa : sa;
 }
 
