@@ -38,9 +38,10 @@ inline double theta_from_quat(const double q[4])
    Taylor polynomials to r^16 and r^17 (first omitted terms r^18/18! and r^19/19!:
    < 3e-18 relative at pi/4; shorter ones for small r); the quadrant n mod 4 swaps and signs them. The result is
    libm's to 1-2 ulp, and a function of theta alone, as libm's is: nothing accumulates
-   from step to step, so q depends on the trajectory only through theta (an increment
-   turned into q would carry its own round-off, which the beam loop's rounding turns
-   into decomposition-dependent forces; test_stress np4 = np1). |h| <= pi/4 needs no reduction;
+   from step to step, so q depends on the trajectory only through theta (a q turned by
+   each increment carries its own accumulated round-off, e.g. q0 = 1 - 2^-53 where
+   cos(theta/2) rounds to 1, which nearly straight beams amplify: test_stress np4 = np1
+   failed with it). |h| <= pi/4 needs no reduction;
    |h| > SERIES_MAX_HALF_ANGLE or a non-finite theta take libm's path. */
 
 constexpr double SERIES_MAX_HALF_ANGLE = 524288.0;    // 2^19: |n| < 2^19
