@@ -68,7 +68,7 @@ class FixGear : public Fix {
   char *damp_group;          // group of the damped atoms (nullptr = fix group)
   int damp_groupbit;
   int flag2d;                // 1 = zero v_z, f_z, omega_x,y, torque_x,y (fix enforce2d)
-  int rotation_exact;        // 1 = quaternion from cos/sin of theta every update (reference)
+  int rotation_exact;        // 1 = quaternion from libm cos/sin of theta (reference), 0 = series
 
   double *state(int i) { return gstate + (bigint) i * NVAL; }
   int parse_keyword(int, int, char **);
@@ -77,7 +77,8 @@ class FixGear : public Fix {
   void damp_and_2d();
   void stability_estimate();
   void sync_theta_with_quat();
-  void check_blowup();
+  void check_blowup(const double local[2]);
+  template <bool CHECK> void correct_all(double *local);
 };
 
 }    // namespace LAMMPS_NS
