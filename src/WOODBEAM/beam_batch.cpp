@@ -44,6 +44,7 @@ void BeamBatchOut::resize(int n)
 {
   for (auto *v : {&fx, &fy, &ti, &tj}) v->resize(n);
   flag.resize(n);
+  crit.resize(n);
 }
 
 namespace {
@@ -51,7 +52,7 @@ namespace {
 struct Ptrs {
   const int *i, *j;
   const double *L, *ka, *kb, *kc, *ric, *ris, *rjc, *rjs, *x, *q;
-  double *fx, *fy, *ti, *tj, *e, *flag;
+  double *fx, *fy, *ti, *tj, *e, *flag, *crit;
 };
 
 inline __attribute__((always_inline)) BeamInput gather(const Ptrs &p, int n)
@@ -87,7 +88,7 @@ inline __attribute__((always_inline)) void batch_loop(const Ptrs &p, const Break
   BreakParams bp = c.params;
   bp.peel = PEEL ? 1 : 0;
   double *__restrict FX = p.fx, *__restrict FY = p.fy, *__restrict TI = p.ti, *__restrict TJ = p.tj,
-         *__restrict E = p.e, *__restrict FL = p.flag;
+         *__restrict E = p.e, *__restrict FL = p.flag, *__restrict CR = p.crit;
 #pragma omp simd
   for (int n = 0; n < nb; n++) {
     const int i = I[n], j = J[n];
@@ -103,9 +104,13 @@ inline __attribute__((always_inline)) void batch_loop(const Ptrs &p, const Break
     TJ[n] = r.tj;
     if (ENERGY) E[n] = r.energy;
     // + 2 x the breaking decision (bp.peel = PEEL)
-    FL[n] = CHECK ? r.slow + 2.0 * break_mechanism<double>(r.strain, r.phi_i, r.phi_j,
-                                                           pull_of<PEEL>(b, r, bp), IE[n], bp)
-                  : r.slow;
+    if (CHECK) {
+      const double pull = pull_of<PEEL>(b, r, bp);
+      FL[n] = r.slow + 2.0 * break_mechanism<double>(r.strain, r.phi_i, r.phi_j, pull, IE[n], bp);
+      CR[n] = break_criticality(break_measures(r.strain, r.phi_i, r.phi_j, pull, IE[n], bp), bp);
+    } else {
+      FL[n] = r.slow;
+    }
   }
 }
 
@@ -164,8 +169,19 @@ double exact_one(const Ptrs &p, const BreakCheckRequest &c, int n, int mode, Bre
   const bool peel = (mode & 4) != 0;
   const double pull = peel ? pull_of<true>(b, r, c.params) : 0.0;
   const double mech = break_mechanism<double>(r.strain, r.phi_i, r.phi_j, pull, c.inv_eps[n], c.params);
+  p.crit[n] = break_criticality(break_measures(r.strain, r.phi_i, r.phi_j, pull, c.inv_eps[n], c.params),
+                                c.params);
   if (mech != 0.0) rec = record(p, c, n, (int) mech, r, pull);
   return 2.0 * mech;
+}
+
+// the largest criticality of the checked beams (0 for none)
+double max_of(const double *v, int nb)
+{
+  double m = 0.0;
+#pragma omp simd reduction(max : m)
+  for (int n = 0; n < nb; n++) m = v[n] > m ? v[n] : m;
+  return m;
 }
 
 }    // namespace
@@ -178,6 +194,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
   if (energy) out.energy.resize(nb);
   out.slow.clear();
   out.hits.clear();
+  out.crit_max = 0.0;
   if (nb <= 0) return;
   // pointers shifted so that index first of the batch is index 0 of the outputs
   const Ptrs p{b.i.data() + first,   b.j.data() + first,   b.L.data() + first,
@@ -186,7 +203,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
                b.rjc.data() + first, b.rjs.data() + first, x,
                q,                    out.fx.data(),        out.fy.data(),
                out.ti.data(),        out.tj.data(),        energy ? out.energy.data() : nullptr,
-               out.flag.data()};
+               out.flag.data(),      out.crit.data()};
   BreakCheckRequest c = check ? *check : BreakCheckRequest{};
   if (check) c.inv_eps += first;
   if (!check) c.params.peel = 0;
@@ -198,7 +215,10 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
   double any = 0.0;
 #pragma omp simd reduction(+ : any)
   for (int n = 0; n < nb; n++) any += flag[n];
-  if (any == 0.0) return;
+  if (any == 0.0) {
+    if (check) out.crit_max = max_of(out.crit.data(), nb);
+    return;
+  }
   BreakCandidate h;
   for (int n = 0; n < nb; n++) {
     if (flag[n] == 0.0) continue;
@@ -213,6 +233,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
     h.bond += first;
     out.hits.push_back(h);
   }
+  if (check) out.crit_max = max_of(out.crit.data(), nb);
 }
 
 }    // namespace WoodBeam

@@ -59,6 +59,7 @@ enum BreakMechanism { BREAK_NONE = 0, BREAK_RUPTURE = 1, BREAK_PEEL = 2 };
 struct BreakParams {
   double inv_p2 = 1.0;          // 1/p2: bending threshold 1/(p2 eps_d) = inv_eps inv_p2
   double peel_coef = 0.0;       // p1 A / eps0: peeling at pull >= peel_coef eps_d
+  double inv_peel_coef = 0.0;   // 1/peel_coef (0 without peeling)
   double tx = 1.0, ty = 0.0;    // ring tangent t (unit)
   int peel = 0;                 // 1: the peel criterion is on
   int crush = 0;                // 1: bending also ruptures walls under axial compression
@@ -75,6 +76,7 @@ inline BreakParams break_params(double p2, double eps0, bool peel, double p1, do
   p.crush = crush ? 1 : 0;
   if (peel) {
     p.peel_coef = p1 * area / eps0;
+    p.inv_peel_coef = 1.0 / p.peel_coef;
     p.tx = std::cos(ring_angle_deg * 3.14159265358979323846 / 180.0);
     p.ty = std::sin(ring_angle_deg * 3.14159265358979323846 / 180.0);
   }
@@ -133,6 +135,16 @@ inline T break_mechanism(double strain, double phi_i, double phi_j, double pull,
   const BreakMeasures m = break_measures(strain, phi_i, phi_j, pull, inv_eps, p);
   const T peel = (p.peel && m.peel >= p.peel_coef) ? T(BREAK_PEEL) : T(BREAK_NONE);
   return m.rupture >= 1.0 ? T(BREAK_RUPTURE) : peel;
+}
+
+// How close a beam is to breaking: the larger of its rupture measure and its pull over
+// the peel threshold (peel_coef eps_d), each 1 at its criterion; >= 1 (up to the
+// rounding of the division) exactly where break_mechanism() breaks the beam, 0 for a
+// beam that never breaks (inv_eps = 0). Fix beam/break reports its maximum.
+inline double break_criticality(const BreakMeasures &m, const BreakParams &p)
+{
+  const double peel = m.peel * p.inv_peel_coef;
+  return m.rupture > peel ? m.rupture : peel;
 }
 
 // The event's "measure" for a beam broken by mech: the rupture measure of a rupture

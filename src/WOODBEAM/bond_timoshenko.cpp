@@ -31,7 +31,7 @@ static const char *const HISTORY_ID = "WOODBEAM_TIMOSHENKO_HISTORY";
 BondTimoshenko::BondTimoshenko(LAMMPS *_lmp) :
     Bond(_lmp), E(nullptr), G(nullptr), w(nullptr), depth(nullptr),
     fix_bond_history(nullptr), id_fix_history(nullptr), id_fix_dummy(nullptr), r0_max(0.0),
-    batch_stamp(-1), check_pending(0)
+    batch_stamp(-1), check_pending(0), check_max(0.0)
 {
   partial_flag = 1;    // broken beams (type <= 0) are left out of the bond list
   writedata = 1;
@@ -233,7 +233,10 @@ void BondTimoshenko::compute(int eflag, int vflag)
   // a request of fix beam/break holds for this compute() only
   const BreakCheckRequest *chk = check_pending ? &check_request : nullptr;
   check_pending = 0;
-  if (chk) candidates.clear();
+  if (chk) {
+    candidates.clear();
+    check_max = 0.0;
+  }
   double **x = atom->x;
   const double *xf = nb ? x[0] : nullptr, *qf = nb ? atom->quat[0] : nullptr;
   double *fl = nb ? f[0] : nullptr, *tq = nb ? torque[0] : nullptr;
@@ -278,6 +281,7 @@ void BondTimoshenko::compute(int eflag, int vflag)
       }
     }
     if (!bout.hits.empty()) collect_candidates();
+    if (chk) check_max = MAX(check_max, bout.crit_max);
   }
 }
 

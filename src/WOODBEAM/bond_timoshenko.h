@@ -46,6 +46,8 @@ class BondTimoshenko : public Bond {
   void request_break_check(const WoodBeam::BreakCheckRequest &req);
   // the intact beams that met a criterion in the last compute() asked to check
   const std::vector<WoodBeam::BreakCandidate> &break_candidates() const { return candidates; }
+  // the largest break_criticality() of this rank's beams in that compute() (0 for none)
+  double break_check_max() const { return check_max; }
   // break bond n of the neighbor bondlist for good: removed from the atoms' bond lists
   void break_bond(int n);
   // global Gershgorin bound of omega_max^2 (needs rmass, radius; I = factor m r^2)
@@ -66,6 +68,7 @@ class BondTimoshenko : public Bond {
   int check_pending;                         // 1: the next compute() checks breaking
   WoodBeam::BreakCheckRequest check_request;
   std::vector<WoodBeam::BreakCandidate> candidates;
+  double check_max;
 
   void allocate();
   void set_section(int type);    // section[type] from E, G, w, depth

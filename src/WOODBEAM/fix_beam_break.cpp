@@ -24,7 +24,7 @@ using namespace WoodBeam;
 
 FixBeamBreak::FixBeamBreak(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), m_weibull(0.0), eps0(0.0), seed(0), bond(nullptr), nrupture(0.0),
-    npeel(0.0), energy_released(0.0), thresh_stamp(-1), due(0), damage(nullptr), nbroken(nullptr), count(nullptr),
+    npeel(0.0), energy_released(0.0), crit_local(0.0), crit_all(0.0), crit_stale(0), thresh_stamp(-1), due(0), damage(nullptr), nbroken(nullptr), count(nullptr),
     maxcount(0)
 {
   int have_weibull = 0, peel = 0, crush = 0;
@@ -76,7 +76,7 @@ FixBeamBreak::FixBeamBreak(LAMMPS *_lmp, int narg, char **arg) :
   params = break_params(p2, eps0, peel != 0, p1, peel_area, ring_angle, crush != 0);
 
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   global_freq = 1;
   extvector = 0;
   local_flag = 1;
@@ -158,11 +158,12 @@ void FixBeamBreak::build_thresholds()
   tagint *tag = atom->tag;
   int *mask = atom->mask;
   inv_eps.resize(nbondlist);
-  // one number per beam: 1/eps_d (0: outside the group, never breaks); break_mechanism()
-  // derives the bending and peel thresholds from it
+  // one number per beam: 1/eps_d (0: outside the group or turned off, never breaks);
+  // break_mechanism() derives the bending and peel thresholds from it
   for (int n = 0; n < nbondlist; n++) {
     const int i = bondlist[n][0], j = bondlist[n][1];
-    inv_eps[n] = ((mask[i] & groupbit) && (mask[j] & groupbit)) ? 1.0 / threshold(tag[i], tag[j]) : 0.0;
+    const bool in = bondlist[n][2] > 0 && (mask[i] & groupbit) && (mask[j] & groupbit);
+    inv_eps[n] = in ? 1.0 / threshold(tag[i], tag[j]) : 0.0;
   }
   thresh_stamp = neighbor->lastcall;
 }
@@ -178,6 +179,8 @@ void FixBeamBreak::post_force(int /*vflag*/)
   // the beams the force loop found breaking, with its decision of the mechanism
   const std::vector<BreakCandidate> &cand = bond->break_candidates();
   const int ncand = (int) cand.size();
+  crit_local = bond->break_check_max();
+  crit_stale = 1;
   for (const BreakCandidate &c : cand) {
     const int i1 = c.i1, i2 = c.i2;
     // with newton_bond off a beam between two ranks is broken by both: record it once
@@ -192,6 +195,7 @@ void FixBeamBreak::post_force(int /*vflag*/)
       events.insert(events.end(), rec, rec + NCOLS);
     }
     bond->break_bond(c.bond);
+    inv_eps[c.bond] = 0.0;    // broken: out of the criteria (and of the criticality)
   }
 
   double all[3];
@@ -289,7 +293,12 @@ double FixBeamBreak::compute_vector(int n)
   if (n == 0) return nrupture;
   if (n == 1) return npeel;
   if (n == 2) return nrupture + npeel;
-  return energy_released;
+  if (n == 3) return energy_released;
+  if (crit_stale) {
+    MPI_Allreduce(&crit_local, &crit_all, 1, MPI_DOUBLE, MPI_MAX, world);
+    crit_stale = 0;
+  }
+  return crit_all;
 }
 
 /* ----------------------------------------------------------------------

@@ -56,6 +56,10 @@ class FixBeamBreak : public Fix {
 
   // cumulative counts (global, identical on all ranks) and released energy
   double nrupture, npeel, energy_released;
+  // largest break_criticality() of the last due step: this rank's, all ranks' (reduced
+  // when asked for, crit_stale = 1 until then)
+  double crit_local, crit_all;
+  int crit_stale;
   // thresholds of the current bond list, rebuilt after each reneighboring:
   // 1/eps_d per bondlist entry (0: beam outside the group, never breaks), as the
   // bond style's force loop reads them (BreakCheckRequest)
