@@ -1,0 +1,288 @@
+#!/usr/bin/python3
+"""Time to failure against error: the notched tension test (RT, TR) to final failure.
+
+Every protocol variant (pull protocol constant/adaptive, pull rate, dt, damping) runs the
+example deck (examples/common/tension.lmp with -var overrides, dumps off) for each seed;
+its wall time is set against its error relative to the slow reference of the same seed
+(protocol constant at 1/4 of the default pull rate, dt 0.0008): the errors in the peak
+load and in the displacement at the peak (relative), the overlap of the broken-wall sets
+(Jaccard |A n B| / |A u B|) and the ruptures and peels (relative). Beside it the seed
+spread of the references: the standard deviation over the seeds (relative to the mean)
+of the same quantities and the mean Jaccard between the broken sets of two seeds; an
+error below the spread is no difference. Pareto PNG per test with the decks' default
+marked, JSON in bench/results/bench_fracture.json (--quick: bench/results/quick/).
+
+    /usr/bin/python3 bench/bench_fracture.py [--presets rt tr] [--size default]
+        [--seeds 4711 1234 777] [--variants NAME ...] [--jobs 2] [--quick] [--list]
+
+Runs are cached by their deck (WORK/fracture/<preset>_<size>/<hash>/result.json): a
+second call with more variants runs only the new ones (--fresh: run all again).
+"""
+import argparse
+import hashlib
+import json
+import statistics
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import common as C  # noqa: E402
+
+sys.path.insert(0, str(C.REPO / "tools"))
+sys.path.insert(0, str(C.REPO / "examples" / "common"))
+from summary import peak  # noqa: E402
+from woodspec.events import ATOMS, MECH, PEEL, RUPTURE  # noqa: E402
+from woodspec.lammps_io import read_events  # noqa: E402
+
+COMMON = C.REPO / "examples" / "common"
+# the slow reference: 1/4 of the default pull rate (bench_fracture runs the default size;
+# the large deck's default is 0.04, its reference 0.01)
+REFERENCE = {"default": dict(protocol="constant", vel=0.025, dt=0.0008),
+             "large": dict(protocol="constant", vel=0.01, dt=0.0008)}
+# variants: name -> deck variables (over the deck's defaults); "default" = the deck as is
+VARIANTS = {
+    "default": {},
+    "const_v0.1_dt0.0008": dict(protocol="constant", vel=0.1, dt=0.0008),
+    "const_v0.1_dt0.0016": dict(protocol="constant", vel=0.1, dt=0.0016),
+    "const_v0.05_dt0.0016": dict(protocol="constant", vel=0.05, dt=0.0016),
+    "const_v0.2_dt0.0016": dict(protocol="constant", vel=0.2, dt=0.0016),
+    "const_v0.1_dt0.0024": dict(protocol="constant", vel=0.1, dt=0.0024),
+    "const_v0.1_dt0.002": dict(protocol="constant", vel=0.1, dt=0.002),
+    "const_v0.1_dt0.0016_ramp13": dict(protocol="constant", vel=0.1, dt=0.0016, t_ramp=13.0),
+    "adapt_f3_r13_v0.1_dt0.0016": dict(protocol="adaptive", fast=3.0, t_ramp=13.0, t_brake=13.0, vel=0.1,
+                                       dt=0.0016, crit_slow=0.6),
+    "adapt_f2_r9_v0.1_dt0.0016": dict(protocol="adaptive", fast=2.0, t_ramp=9.0, t_brake=9.0, vel=0.1,
+                                      dt=0.0016, crit_slow=0.8),
+    "const_v0.05_dt0.0016_ramp13": dict(protocol="constant", vel=0.05, dt=0.0016, t_ramp=13.0),
+    "adapt_f2_r13_v0.05_dt0.0016": dict(protocol="adaptive", fast=2.0, t_ramp=13.0, t_brake=13.0, vel=0.05,
+                                        dt=0.0016, crit_slow=0.85),
+    "adapt_f4_r9_v0.05_dt0.0016": dict(protocol="adaptive", fast=4.0, t_ramp=9.0, t_brake=9.0, vel=0.05,
+                                       dt=0.0016, crit_slow=0.8),
+}
+QUICK = ["default", "const_v0.1_dt0.0016", "adapt_f3_r13_v0.1_dt0.0016"]
+
+
+# ----------------------------------------------------------------- one run
+# the run's history every 250 steps (hook_run of the deck): displacement, loads of the
+# pulled and the held loading point, criticality (f_brk[5]), broken walls
+HOOK = """variable crit equal f_brk[5]
+fix pcrit all print 250 "$(step) ${disp} ${load} ${load_left} ${crit} $(f_brk[3])" file out/history.txt screen no
+"""
+
+
+def deck_text(preset, spec, seed, var):
+    v = dict(preset=preset, common=COMMON, spec=spec, seed=seed,
+             dump_every=10 ** 9, final="no", hook_run="hookhistory", **var)
+    L = ["# bench/bench_fracture.py: the example deck, dumps off, the broken walls at the end"]
+    L += [f"variable {k} index {x}" for k, x in v.items()]
+    L += [f"include {COMMON / 'tension.lmp'}",
+          "write_dump all local out/cracks.final.dump f_brk[*] modify ${crack_header}"]
+    return "\n".join(L) + "\n"
+
+
+def broken_walls(ev):
+    """The broken walls of an event table: {(atom1, atom2): mechanism}."""
+    ids = ev[:, ATOMS].astype(np.int64)
+    return {(int(a), int(b)): int(m) for (a, b), m in zip(ids, ev[:, MECH])}
+
+
+def run_case(preset, size, seed, var, np_=1, fresh=False):
+    """Run (or read back) one case: peak, displacement at the peak, counts, broken set,
+    steps, wall and loop time, the dt the deck printed."""
+    data, _ = C.specimen(preset, f"{preset}_{size}", ["--size", size])
+    deck = deck_text(preset, data.stem, seed, var)
+    # the key leaves out the history hook (runs made before it was added stay valid)
+    key = hashlib.sha1((deck.replace("variable hook_run index hookhistory\n", "") + f"np{np_}").encode()).hexdigest()[:12]
+    d = C.WORK / "fracture" / f"{preset}_{size}" / key
+    res = d / "result.json"
+    if res.exists() and not fresh:
+        return json.loads(res.read_text())
+    d.mkdir(parents=True, exist_ok=True)
+    for ext in ("data", "json", "vars"):
+        link = d / f"{data.stem}.{ext}"
+        if not link.exists():
+            link.symlink_to(data.with_suffix(f".{ext}"))
+    (d / "in.bench").write_text(deck)
+    (d / "hookhistory.lmp").write_text(HOOK)
+    (d / "out").mkdir(exist_ok=True)
+    cmd = ["nice"] + C.mpi_cmd(np_) + [C.find_lmp(), "-in", "in.bench", "-log", "log.lammps", "-screen", "none"]
+    t0 = time.time()
+    p = subprocess.run(cmd, cwd=d, env=C.mpi_env(), capture_output=True, text=True)
+    wall = time.time() - t0
+    log = (d / "log.lammps").read_text() if (d / "log.lammps").exists() else ""
+    if p.returncode != 0 or "Loop time" not in log:
+        raise RuntimeError(f"lmp failed in {d} (rc {p.returncode}):\n{p.stdout[-2000:]}\n{log[-2000:]}")
+    ld = np.genfromtxt(d / "out" / f"{data.stem}_load_displacement.csv", delimiter=",", names=True)
+    walls = broken_walls(read_events(d / "out" / "cracks.final.dump"))
+    loops = [float(x) for x in __import__("re").findall(r"Loop time of (\S+) on", log)]
+    steps = [int(x) for x in __import__("re").findall(r"Loop time of \S+ on \d+ procs for (\d+) steps", log)]
+    r = dict(history_summary=history_summary(np.loadtxt(d / "out" / "history.txt", comments="#")),
+             preset=preset, size=size, seed=seed, var={k: str(x) for k, x in var.items()}, np=np_,
+             wall_s=wall, loop_s=sum(loops), steps=sum(steps), walls=sorted([list(k) + [m] for k, m in walls.items()]),
+             printed=[ln for ln in log.splitlines() if ln.startswith("WOODBEAM: pull protocol") or
+                      ln.startswith("WOODBEAM: dt")], **peak(ld))
+    res.write_text(json.dumps(r) + "\n")
+    return r
+
+
+def history_summary(h):
+    """From the history (step, disp, load, load_left, criticality, broken): the
+    displacement and step of the first break, and the inertia on the rise: the held
+    loading point's load over the pulled one's, smallest between 20 % of the first-break
+    load and the first break (1 = quasi-static)."""
+    broken = h[:, 5] > 0
+    i1 = int(np.argmax(broken)) if broken.any() else len(h) - 1
+    rise = (h[:, 2] > 0.2 * h[i1, 2]) & (np.arange(len(h)) <= i1)
+    ratio = h[rise, 3] / h[rise, 2] if rise.any() else np.array([1.0])
+    return dict(first_break_step=int(h[i1, 0]), first_break_disp_um=float(h[i1, 1]),
+                held_over_pulled_min=float(ratio.min()), held_over_pulled_at_break=float(h[i1, 3] / h[i1, 2]))
+
+
+# ----------------------------------------------------------------- errors
+def wall_set(r, mech=None):
+    return {(a, b) for a, b, m in r["walls"] if mech is None or m == mech}
+
+
+def jaccard(a, b):
+    return len(a & b) / len(a | b) if (a or b) else 1.0
+
+
+def errors(r, ref):
+    """Errors of run r against the reference run of its seed (relative; Jaccard)."""
+    rel = lambda k: (r[k] - ref[k]) / ref[k] if ref[k] else float(r[k] != ref[k])  # noqa: E731
+    return dict(peak=rel("peak_load_nN"), disp_at_peak=rel("disp_at_peak_um"),
+                jaccard=jaccard(wall_set(r), wall_set(ref)), ruptures=rel("ruptures"), peels=rel("peels"))
+
+
+def seed_spread(refs):
+    """The spread of the references over the seeds: std/mean of peak, displacement at the
+    peak, ruptures, peels; the mean Jaccard of the broken sets of two different seeds."""
+    out = {}
+    for name, k in (("peak", "peak_load_nN"), ("disp_at_peak", "disp_at_peak_um"), ("ruptures", "ruptures"),
+                    ("peels", "peels")):
+        x = [r[k] for r in refs]
+        out[name] = statistics.stdev(x) / statistics.mean(x) if len(x) > 1 and statistics.mean(x) else 0.0
+    pairs = [(a, b) for i, a in enumerate(refs) for b in refs[i + 1:]]
+    out["jaccard"] = statistics.mean(jaccard(wall_set(a), wall_set(b)) for a, b in pairs) if pairs else 1.0
+    return out
+
+
+def summarise(runs, ref_runs):
+    """Per variant: mean wall/loop time and steps over the seeds, mean and max |error|."""
+    by_seed = {r["seed"]: r for r in ref_runs}
+    errs = [errors(r, by_seed[r["seed"]]) for r in runs]
+    s = dict(wall_s=statistics.mean(r["wall_s"] for r in runs), loop_s=statistics.mean(r["loop_s"] for r in runs),
+             steps=statistics.mean(r["steps"] for r in runs), per_seed=errs,
+             peak_MPa=[r["peak_stress_MPa"] for r in runs], printed=runs[0]["printed"])
+    for k in ("peak", "disp_at_peak", "ruptures", "peels"):
+        s[f"{k}_err_mean"] = statistics.mean(e[k] for e in errs)
+        s[f"{k}_err_max"] = max(abs(e[k]) for e in errs)
+    s["jaccard_min"] = min(e["jaccard"] for e in errs)
+    s["jaccard_mean"] = statistics.mean(e["jaccard"] for e in errs)
+    return s
+
+
+# ----------------------------------------------------------------- plot
+def plot(test, res, spread, png):
+    """Wall time against |peak error| and 1 - Jaccard, the default marked, the seed spread
+    as shaded bands (an error inside the band is no difference)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axs = plt.subplots(1, 3, figsize=(13, 4.2))
+    panels = (("peak_err_max", 100.0 * spread["peak"], "max |peak error| over seeds (%)"),
+              ("disp_at_peak_err_max", 100.0 * spread["disp_at_peak"], "max |error of disp. at peak| (%)"),
+              ("jaccard_min", 100.0 * (1.0 - spread["jaccard"]), "1 - min Jaccard of broken walls (%)"))
+    for ax, (key, band, label) in zip(axs, panels):
+        ax.axhspan(0.0, band, color="0.85", label="seed spread")
+        for name, s in res.items():
+            y = 100.0 * (1.0 - s[key]) if key == "jaccard_min" else 100.0 * s[key]
+            mk = dict(marker="*", ms=14, color="C3") if name == "default" else dict(marker="o", ms=6, color="C0")
+            ax.plot(s["wall_s"], y, ls="none", **mk)
+            ax.annotate(name, (s["wall_s"], y), fontsize=6, xytext=(3, 3), textcoords="offset points")
+        ax.set_xscale("log")
+        ax.set_xlabel("wall time per run (s, 1 rank)")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axs[0].legend(fontsize=7)
+    fig.suptitle(f"{test}: time to failure against error vs the slow reference (red star: deck default)")
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+# ----------------------------------------------------------------- main
+def parse_args(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--presets", nargs="+", default=["rt", "tr"])
+    ap.add_argument("--size", default="default", choices=["default", "large"])
+    ap.add_argument("--seeds", nargs="+", type=int, default=[4711, 1234, 777])
+    ap.add_argument("--variants", nargs="+", default=list(VARIANTS), help=f"of {list(VARIANTS)}")
+    ap.add_argument("--np", type=int, default=1, dest="np_")
+    ap.add_argument("--jobs", type=int, default=2, help="runs at once (1 rank each)")
+    ap.add_argument("--fresh", action="store_true", help="run again what is cached")
+    ap.add_argument("--quick", action="store_true", help=f"RT, seed 4711, variants {QUICK}")
+    ap.add_argument("--list", action="store_true", help="print the variants and exit")
+    ap.add_argument("--no-reference", action="store_true", help="run the variants only (no errors)")
+    a = ap.parse_args(argv)
+    unknown = set(a.variants) - set(VARIANTS)
+    if unknown:
+        ap.error(f"unknown variants {sorted(unknown)}; known: {list(VARIANTS)}")
+    if a.quick:
+        C.use_quick_results()
+        a.presets, a.seeds, a.variants = ["rt"], a.seeds[:1], QUICK
+    return a
+
+
+def run_all(a):
+    """Every (preset, seed) reference and variant, a.jobs at once; slowest first."""
+    ref = REFERENCE[a.size]
+    cases = [] if a.no_reference else [(p, s, "reference", ref) for p in a.presets for s in a.seeds]
+    cases += [(p, s, n, VARIANTS[n]) for p in a.presets for n in a.variants for s in a.seeds]
+    out = {}
+    C.find_lmp()    # the binary's snapshot, once, before the threads
+    with ThreadPoolExecutor(max_workers=a.jobs) as ex:
+        futs = {c[:3]: ex.submit(run_case, c[0], a.size, c[1], c[3], a.np_, a.fresh) for c in cases}
+        for (p, s, n), f in futs.items():
+            r = f.result()
+            C.log(f"  {p} seed {s} {n}: peak {r['peak_stress_MPa']:.4f} MPa at {r['disp_at_peak_um']:.3f} um, "
+                  f"{r['ruptures']} + {r['peels']} walls, {r['steps']} steps, wall {r['wall_s']:.1f} s")
+            out.setdefault(p, {}).setdefault(n, []).append(r)
+    return out
+
+
+def main(argv=None):
+    a = parse_args(argv)
+    if a.list:
+        for n, v in VARIANTS.items():
+            print(n, v)
+        return
+    runs = run_all(a)
+    if a.no_reference:
+        return
+    result = dict(reference=REFERENCE[a.size], size=a.size, seeds=a.seeds, np=a.np_, jobs=a.jobs,
+                  variants={n: VARIANTS[n] for n in a.variants}, tests={},
+                  note="wall_s: whole lmp process, `nice`, a.jobs runs at once on the shared machine")
+    for p, by in runs.items():
+        refs = by.pop("reference")
+        spread = seed_spread(refs)
+        res = {n: summarise(rs, refs) for n, rs in by.items()}
+        res["reference"] = summarise(refs, refs)
+        result["tests"][p] = dict(seed_spread=spread, variants=res)
+        png = C.RESULTS / f"bench_fracture_{p}_{a.size}.png"
+        plot(f"{p.upper()} {a.size}", {n: s for n, s in res.items()}, spread, png)
+        C.log(f"{p}: seed spread {json.dumps({k: round(v, 4) for k, v in spread.items()})}; wrote {png.name}")
+        for n, s in res.items():
+            C.log(f"  {n:30s} wall {s['wall_s']:7.1f} s  steps {s['steps']:8.0f}  peak err max {100 * s['peak_err_max']:.2f} %"
+                  f"  disp {100 * s['disp_at_peak_err_max']:.2f} %  Jaccard min {s['jaccard_min']:.3f}"
+                  f"  rup {100 * s['ruptures_err_max']:.1f} %  peel {100 * s['peels_err_max']:.1f} %")
+    C.save(f"bench_fracture_{a.size}", result)
+
+
+if __name__ == "__main__":
+    main()
