@@ -44,7 +44,6 @@ void BeamBatchOut::resize(int n)
 {
   for (auto *v : {&fx, &fy, &ti, &tj}) v->resize(n);
   flag.resize(n);
-  crit.resize(n);
 }
 
 namespace {
@@ -52,7 +51,7 @@ namespace {
 struct Ptrs {
   const int *i, *j;
   const double *L, *ka, *kb, *kc, *ric, *ris, *rjc, *rjs, *x, *q;
-  double *fx, *fy, *ti, *tj, *e, *flag, *crit;
+  double *fx, *fy, *ti, *tj, *e, *flag;
 };
 
 inline __attribute__((always_inline)) BeamInput gather(const Ptrs &p, int n)
@@ -88,7 +87,7 @@ inline __attribute__((always_inline)) void batch_loop(const Ptrs &p, const Break
   BreakParams bp = c.params;
   bp.peel = PEEL ? 1 : 0;
   double *__restrict FX = p.fx, *__restrict FY = p.fy, *__restrict TI = p.ti, *__restrict TJ = p.tj,
-         *__restrict E = p.e, *__restrict FL = p.flag, *__restrict CR = p.crit;
+         *__restrict E = p.e, *__restrict FL = p.flag;
 #pragma omp simd
   for (int n = 0; n < nb; n++) {
     const int i = I[n], j = J[n];
@@ -104,13 +103,9 @@ inline __attribute__((always_inline)) void batch_loop(const Ptrs &p, const Break
     TJ[n] = r.tj;
     if (ENERGY) E[n] = r.energy;
     // + 2 x the breaking decision (bp.peel = PEEL)
-    if (CHECK) {
-      const double pull = pull_of<PEEL>(b, r, bp);
-      FL[n] = r.slow + 2.0 * break_mechanism<double>(r.strain, r.phi_i, r.phi_j, pull, IE[n], bp);
-      CR[n] = break_criticality(break_measures(r.strain, r.phi_i, r.phi_j, pull, IE[n], bp), bp);
-    } else {
-      FL[n] = r.slow;
-    }
+    FL[n] = CHECK ? r.slow + 2.0 * break_mechanism<double>(r.strain, r.phi_i, r.phi_j,
+                                                           pull_of<PEEL>(b, r, bp), IE[n], bp)
+                  : r.slow;
   }
 }
 
@@ -169,18 +164,25 @@ double exact_one(const Ptrs &p, const BreakCheckRequest &c, int n, int mode, Bre
   const bool peel = (mode & 4) != 0;
   const double pull = peel ? pull_of<true>(b, r, c.params) : 0.0;
   const double mech = break_mechanism<double>(r.strain, r.phi_i, r.phi_j, pull, c.inv_eps[n], c.params);
-  p.crit[n] = break_criticality(break_measures(r.strain, r.phi_i, r.phi_j, pull, c.inv_eps[n], c.params),
-                                c.params);
   if (mech != 0.0) rec = record(p, c, n, (int) mech, r, pull);
   return 2.0 * mech;
 }
 
-// the largest criticality of the checked beams (0 for none)
-double max_of(const double *v, int nb)
+// The largest break_criticality() of the beams (0 for none): a second pass over them, on
+// the steps fix beam/break asks for it (BreakCheckRequest::want_max), by the same code in
+// the same clone as the loop, the exact path for the beams the loop flagged for it.
+WOODBEAM_CLONES
+double max_criticality(const Ptrs &p, const BreakCheckRequest &c, int nb)
 {
   double m = 0.0;
-#pragma omp simd reduction(max : m)
-  for (int n = 0; n < nb; n++) m = v[n] > m ? v[n] : m;
+  for (int n = 0; n < nb; n++) {
+    const BeamInput b = gather(p, n);
+    const BeamState r = ((int) p.flag[n] & 1) ? beam_kernel<true>(b) : beam_kernel<false>(b);
+    const double pull = c.params.peel ? pull_of<true>(b, r, c.params) : 0.0;
+    const double k = break_criticality(break_measures(r.strain, r.phi_i, r.phi_j, pull, c.inv_eps[n], c.params),
+                                       c.params);
+    m = k > m ? k : m;
+  }
   return m;
 }
 
@@ -203,7 +205,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
                b.rjc.data() + first, b.rjs.data() + first, x,
                q,                    out.fx.data(),        out.fy.data(),
                out.ti.data(),        out.tj.data(),        energy ? out.energy.data() : nullptr,
-               out.flag.data(),      out.crit.data()};
+               out.flag.data()};
   BreakCheckRequest c = check ? *check : BreakCheckRequest{};
   if (check) c.inv_eps += first;
   if (!check) c.params.peel = 0;
@@ -215,8 +217,9 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
   double any = 0.0;
 #pragma omp simd reduction(+ : any)
   for (int n = 0; n < nb; n++) any += flag[n];
+  const bool want_max = check && check->want_max;
   if (any == 0.0) {
-    if (check) out.crit_max = max_of(out.crit.data(), nb);
+    if (want_max) out.crit_max = max_criticality(p, c, nb);
     return;
   }
   BreakCandidate h;
@@ -233,7 +236,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
     h.bond += first;
     out.hits.push_back(h);
   }
-  if (check) out.crit_max = max_of(out.crit.data(), nb);
+  if (want_max) out.crit_max = max_criticality(p, c, nb);
 }
 
 }    // namespace WoodBeam

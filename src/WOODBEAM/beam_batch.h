@@ -41,9 +41,8 @@ struct BeamBatchOut {
   // 1 if the beam needed the exact path, + 2 x its BreakMechanism (when checked)
   std::vector<double> flag;
   std::vector<int> slow;         // batch indices of the beams done by the exact path
-  // when checked: break_criticality() per beam, and its maximum over first..last-1
+  // when checked with want_max: the largest break_criticality() of beams first..last-1
   // (0 for none), the beams that break here included
-  std::vector<double> crit;
   double crit_max = 0.0;
   // the beams that meet a breaking criterion (bond = batch index), in batch order, with
   // the mechanism the loop decided and their state computed by the same code

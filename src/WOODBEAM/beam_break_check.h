@@ -7,7 +7,9 @@
    SIMD force loop (no second pass over the beams) and keeps the few beams that meet a
    criterion as BreakCandidates, with the mechanism the loop decided and the beam's
    state: BondTimoshenko::break_candidates(). The fix (post_force) records and breaks
-   exactly those, with that mechanism. A request holds for one compute() only.
+   exactly those, with that mechanism. Asked for (want_max), the bond style also returns
+   the largest break_criticality() of its beams, from a second pass over them that
+   step: BondTimoshenko::break_check_max(). A request holds for one compute() only.
 ------------------------------------------------------------------------- */
 
 #ifndef WOODBEAM_BEAM_BREAK_CHECK_H
@@ -21,6 +23,7 @@ namespace WoodBeam {
 struct BreakCheckRequest {
   BreakParams params;
   const double *inv_eps = nullptr;    // 1/eps_d per bondlist entry (0: never breaks)
+  bool want_max = false;              // also the largest break_criticality() (a second pass)
 };
 
 // One beam that meets a criterion in the force loop.

@@ -24,7 +24,7 @@ using namespace WoodBeam;
 
 FixBeamBreak::FixBeamBreak(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), m_weibull(0.0), eps0(0.0), seed(0), bond(nullptr), nrupture(0.0),
-    npeel(0.0), energy_released(0.0), crit_local(0.0), crit_all(0.0), crit_stale(0), thresh_stamp(-1), due(0), damage(nullptr), nbroken(nullptr), count(nullptr),
+    npeel(0.0), energy_released(0.0), crit_local(0.0), crit_all(0.0), crit_stale(0), crit_every(0), want_max(0), thresh_stamp(-1), due(0), damage(nullptr), nbroken(nullptr), count(nullptr),
     maxcount(0)
 {
   int have_weibull = 0, peel = 0, crush = 0;
@@ -61,6 +61,12 @@ FixBeamBreak::FixBeamBreak(LAMMPS *_lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "crush") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix beam/break crush", error);
       crush = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "criticality") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix beam/break criticality", error);
+      if (strcmp(arg[iarg + 1], "every") == 0) crit_every = 1;
+      else if (strcmp(arg[iarg + 1], "end") == 0) crit_every = 0;
+      else error->all(FLERR, "Fix beam/break criticality must be 'every' or 'end', got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "nevery") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix beam/break nevery", error);
@@ -148,7 +154,10 @@ void FixBeamBreak::pre_force(int /*vflag*/)
   if (!due) return;
   if (thresh_stamp != neighbor->lastcall || (int) inv_eps.size() != neighbor->nbondlist)
     build_thresholds();
-  bond->request_break_check(BreakCheckRequest{params, inv_eps.data()});
+  // the criticality (a second pass over the beams): at setup and on the run's last due step,
+  // or on every due step
+  want_max = (crit_every || update->setupflag || update->ntimestep + nevery > update->laststep) ? 1 : 0;
+  bond->request_break_check(BreakCheckRequest{params, inv_eps.data(), want_max != 0});
 }
 
 void FixBeamBreak::build_thresholds()
@@ -179,8 +188,10 @@ void FixBeamBreak::post_force(int /*vflag*/)
   // the beams the force loop found breaking, with its decision of the mechanism
   const std::vector<BreakCandidate> &cand = bond->break_candidates();
   const int ncand = (int) cand.size();
-  crit_local = bond->break_check_max();
-  crit_stale = 1;
+  if (want_max) {
+    crit_local = bond->break_check_max();
+    crit_stale = 1;
+  }
   for (const BreakCandidate &c : cand) {
     const int i1 = c.i1, i2 = c.i2;
     // with newton_bond off a beam between two ranks is broken by both: record it once

@@ -56,10 +56,11 @@ class FixBeamBreak : public Fix {
 
   // cumulative counts (global, identical on all ranks) and released energy
   double nrupture, npeel, energy_released;
-  // largest break_criticality() of the last due step: this rank's, all ranks' (reduced
-  // when asked for, crit_stale = 1 until then)
+  // largest break_criticality() of the last step it was evaluated (want_max): this rank's,
+  // all ranks' (reduced when asked for, crit_stale = 1 until then); crit_every: on every
+  // due step (keyword criticality every), else at setup and on the run's last due step
   double crit_local, crit_all;
-  int crit_stale;
+  int crit_stale, crit_every, want_max;
   // thresholds of the current bond list, rebuilt after each reneighboring:
   // 1/eps_d per bondlist entry (0: beam outside the group, never breaks), as the
   // bond style's force loop reads them (BreakCheckRequest)

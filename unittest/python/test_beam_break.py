@@ -299,6 +299,7 @@ write_dump all custom d2.atoms id f_br modify sort id format float %.6g
     ("weibull 6 0.0055 1 bogus 1", "Unknown fix beam/break keyword: bogus"),
     ("weibull 6 0.0055 1 crush maybe", "Expected boolean parameter instead of 'maybe'"),
     ("weibull 6 0.0055 1 crush", "Illegal fix beam/break crush command: missing argument"),
+    ("weibull 6 0.0055 1 criticality sometimes", "criticality must be 'every' or 'end', got sometimes"),
 ])
 def test_bad_arguments(lmp, args, msg):
     write_two(lmp.dir)

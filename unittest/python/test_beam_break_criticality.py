@@ -45,7 +45,7 @@ fix pull right setforce 0.0 0.0 0.0
 fix 2d all enforce2d
 timestep 0.0008
 velocity right set 1.0 0.0 0.0
-fix brk breakable beam/break weibull {m} {eps0} {seed} p2 {p2} peel {p1} ${{peel_area}} ${{ring_angle}}
+fix brk breakable beam/break weibull {m} {eps0} {seed} p2 {p2} peel {p1} ${{peel_area}} ${{ring_angle}} criticality {mode}
 variable crit equal f_brk[5]
 variable nb equal f_brk[3]
 fix out all print 1 "$(step) ${{crit}} ${{nb}}" file crit.txt screen no
@@ -97,15 +97,15 @@ def runs(tmp_path_factory):
                     str(root / "spec.data"), "--json", str(root / "spec.json")], check=True, stdout=subprocess.DEVNULL)
     subprocess.run(["/usr/bin/python3", str(REPO / "examples" / "common" / "spec_vars.py"), str(root / "spec.json"),
                     str(root / "spec.vars")], check=True)
-    deck = DECK.format(m=M_WB, eps0=EPS0, seed=SEED, p2=P2, p1=P1, every=EVERY, steps=STEPS)
     out = {}
-    for np_ in (1, 2):
-        d = root / f"np{np_}"
+    for key, np_, mode in ((1, 1, "every"), (2, 2, "every"), ("end", 1, "end")):
+        d = root / f"np{key}"
         d.mkdir()
         for f in ("spec.data", "spec.vars"):
             (d / f).symlink_to(root / f)
-        (d / "in.crit").write_text(deck)
-        out[np_] = run(d, np_)
+        (d / "in.crit").write_text(DECK.format(m=M_WB, eps0=EPS0, seed=SEED, p2=P2, p1=P1, every=EVERY, steps=STEPS,
+                                               mode=mode))
+        out[key] = run(d, np_)
     return root, out
 
 
@@ -138,3 +138,13 @@ def test_criticality_independent_of_ranks(runs):
     # before the first break the trajectories agree to round-off
     first = int(np.argmax(c1[:, 2] > 0)) if c1[:, 2].max() > 0 else steps
     np.testing.assert_allclose(c2[:first, 1], c1[:first, 1], rtol=1e-9, atol=1e-12)
+
+
+def test_criticality_end_is_evaluated_at_setup_and_at_the_end_of_the_run(runs):
+    """criticality end (the default): the value of setup until the run's last step, then
+    the every-step run's value of that step (the same trajectory)."""
+    _, out = runs
+    every, end = out[1][0], out["end"][0]
+    assert np.all(end[:-1, 1] == end[0, 1]) and end[0, 1] == every[0, 1]
+    assert end[-1, 1] == pytest.approx(every[-1, 1], rel=1e-12) and end[-1, 1] != end[0, 1]
+
