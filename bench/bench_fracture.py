@@ -44,14 +44,16 @@ COMMON = C.REPO / "examples" / "common"
 # the large deck's default is 0.04, its reference 0.01)
 REFERENCE = {"default": dict(protocol="constant", vel=0.025, dt=0.0008),
              "large": dict(protocol="constant", vel=0.01, dt=0.0008)}
-# variants: name -> deck variables (over the deck's defaults); "default" = the deck as is
+# variants: name -> deck variables (over the deck's defaults; every one sets what it
+# varies, so that a change of the deck's defaults does not change a cached variant)
 VARIANTS = {
-    "default": {},
+    "const_v0.1_dt0.0004": dict(protocol="constant", vel=0.1, dt=0.0004),
     "const_v0.1_dt0.0008": dict(protocol="constant", vel=0.1, dt=0.0008),
     "const_v0.1_dt0.0016": dict(protocol="constant", vel=0.1, dt=0.0016),
     "const_v0.05_dt0.0016": dict(protocol="constant", vel=0.05, dt=0.0016),
     "const_v0.2_dt0.0016": dict(protocol="constant", vel=0.2, dt=0.0016),
     "const_v0.1_dt0.0024": dict(protocol="constant", vel=0.1, dt=0.0024),
+    "const_v0.1_dt0.0012": dict(protocol="constant", vel=0.1, dt=0.0012),
     "const_v0.1_dt0.002": dict(protocol="constant", vel=0.1, dt=0.002),
     "const_v0.1_dt0.0016_ramp13": dict(protocol="constant", vel=0.1, dt=0.0016, t_ramp=13.0),
     "adapt_f3_r13_v0.1_dt0.0016": dict(protocol="adaptive", fast=3.0, t_ramp=13.0, t_brake=13.0, vel=0.1,
@@ -61,10 +63,14 @@ VARIANTS = {
     "const_v0.05_dt0.0016_ramp13": dict(protocol="constant", vel=0.05, dt=0.0016, t_ramp=13.0),
     "adapt_f2_r13_v0.05_dt0.0016": dict(protocol="adaptive", fast=2.0, t_ramp=13.0, t_brake=13.0, vel=0.05,
                                         dt=0.0016, crit_slow=0.85),
+    "adapt_f2_r13_v0.05_dt0.0008": dict(protocol="adaptive", fast=2.0, t_ramp=13.0, t_brake=13.0, vel=0.05,
+                                        dt=0.0008, crit_slow=0.85),
     "adapt_f4_r9_v0.05_dt0.0016": dict(protocol="adaptive", fast=4.0, t_ramp=9.0, t_brake=9.0, vel=0.05,
                                        dt=0.0016, crit_slow=0.8),
 }
-QUICK = ["default", "const_v0.1_dt0.0016", "adapt_f3_r13_v0.1_dt0.0016"]
+# the variant that is the decks' default at this size (marked in the plot)
+DECK_DEFAULT = {"default": "const_v0.1_dt0.0008", "large": None}
+QUICK = ["const_v0.1_dt0.0016", "adapt_f2_r13_v0.05_dt0.0016"]
 
 
 # ----------------------------------------------------------------- one run
@@ -188,8 +194,10 @@ def summarise(runs, ref_runs):
 
 
 # ----------------------------------------------------------------- plot
-def plot(test, res, spread, png):
-    """Wall time against |peak error| and 1 - Jaccard, the default marked, the seed spread
+def plot(test, res, spread, png, default=None):
+    """Steps to failure (the cost: on a shared machine the wall time is noise, the time
+    per step a property of the specimen) against |peak error|, |error of the displacement
+    at the peak| and 1 - Jaccard, the default marked, the seed spread
     as shaded bands (an error inside the band is no difference)."""
     import matplotlib
     matplotlib.use("Agg")
@@ -202,15 +210,16 @@ def plot(test, res, spread, png):
         ax.axhspan(0.0, band, color="0.85", label="seed spread")
         for name, s in res.items():
             y = 100.0 * (1.0 - s[key]) if key == "jaccard_min" else 100.0 * s[key]
-            mk = dict(marker="*", ms=14, color="C3") if name == "default" else dict(marker="o", ms=6, color="C0")
-            ax.plot(s["wall_s"], y, ls="none", **mk)
-            ax.annotate(name, (s["wall_s"], y), fontsize=6, xytext=(3, 3), textcoords="offset points")
+            mk = dict(marker="*", ms=14, color="C3") if name == default else dict(marker="o", ms=6, color="C0")
+            ax.plot(s["steps"], y, ls="none", **mk)
+            ax.annotate(name, (s["steps"], y), fontsize=6, xytext=(3, 3), textcoords="offset points")
         ax.set_xscale("log")
-        ax.set_xlabel("wall time per run (s, 1 rank)")
+        ax.set_xlabel("steps to failure (the cost; wall time per step: JSON)")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     axs[0].legend(fontsize=7)
-    fig.suptitle(f"{test}: time to failure against error vs the slow reference (red star: deck default)")
+    fig.suptitle(f"{test}: cost to failure against error vs the slow reference (red star: deck default; "
+                 f"grey: seed spread)")
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     plt.close(fig)
@@ -229,6 +238,7 @@ def parse_args(argv=None):
     ap.add_argument("--quick", action="store_true", help=f"RT, seed 4711, variants {QUICK}")
     ap.add_argument("--list", action="store_true", help="print the variants and exit")
     ap.add_argument("--no-reference", action="store_true", help="run the variants only (no errors)")
+    ap.add_argument("--tag", default="", help="suffix of the result files (JSON, PNG)")
     a = ap.parse_args(argv)
     unknown = set(a.variants) - set(VARIANTS)
     if unknown:
@@ -265,7 +275,7 @@ def main(argv=None):
     runs = run_all(a)
     if a.no_reference:
         return
-    result = dict(reference=REFERENCE[a.size], size=a.size, seeds=a.seeds, np=a.np_, jobs=a.jobs,
+    result = dict(reference=REFERENCE[a.size], deck_default=DECK_DEFAULT[a.size], size=a.size, seeds=a.seeds, np=a.np_, jobs=a.jobs,
                   variants={n: VARIANTS[n] for n in a.variants}, tests={},
                   note="wall_s: whole lmp process, `nice`, a.jobs runs at once on the shared machine")
     for p, by in runs.items():
@@ -274,14 +284,14 @@ def main(argv=None):
         res = {n: summarise(rs, refs) for n, rs in by.items()}
         res["reference"] = summarise(refs, refs)
         result["tests"][p] = dict(seed_spread=spread, variants=res)
-        png = C.RESULTS / f"bench_fracture_{p}_{a.size}.png"
-        plot(f"{p.upper()} {a.size}", {n: s for n, s in res.items()}, spread, png)
+        png = C.RESULTS / f"bench_fracture_{p}_{a.size}{a.tag}.png"
+        plot(f"{p.upper()} {a.size}", res, spread, png, DECK_DEFAULT[a.size])
         C.log(f"{p}: seed spread {json.dumps({k: round(v, 4) for k, v in spread.items()})}; wrote {png.name}")
         for n, s in res.items():
             C.log(f"  {n:30s} wall {s['wall_s']:7.1f} s  steps {s['steps']:8.0f}  peak err max {100 * s['peak_err_max']:.2f} %"
                   f"  disp {100 * s['disp_at_peak_err_max']:.2f} %  Jaccard min {s['jaccard_min']:.3f}"
                   f"  rup {100 * s['ruptures_err_max']:.1f} %  peel {100 * s['peels_err_max']:.1f} %")
-    C.save(f"bench_fracture_{a.size}", result)
+    C.save(f"bench_fracture_{a.size}{a.tag}", result)
 
 
 if __name__ == "__main__":
