@@ -194,3 +194,33 @@ TEST(BeamBreak, MechanismAtTheThresholds)
   EXPECT_EQ(break_measure(BREAK_PEEL, 0.0, 0.0, 0.0, 0.75, ie, on), 0.75);
   EXPECT_EQ(break_measures(0.125, 0.375, 0.0, 0.75, ie, on).peel, 3.0);
 }
+
+// The criticality fix beam/break reports: 1 at each criterion's threshold (below it just
+// below), the larger of the two measures, 0 for a beam that never breaks.
+TEST(BeamBreak, CriticalityIsOneAtTheThresholds)
+{
+  const double ie = 4.0;
+  const BreakParams on = break_params(2.0, 1.0, true, 3.0, 1.0, 0.0, false);
+  BreakParams off = on;
+  off.peel = 0;
+  off.inv_peel_coef = 0.0;
+  auto crit = [&](double strain, double phi, double pull, const BreakParams &p, double inv_eps = 4.0) {
+    return break_criticality(break_measures(strain, phi, -0.5 * phi, pull, inv_eps, p), p);
+  };
+  EXPECT_EQ(crit(0.25, 0.0, 0.0, on), 1.0);        // tension: (strain ie)^2
+  EXPECT_LT(crit(below(0.25), 0.0, 0.0, on), 1.0);
+  EXPECT_EQ(crit(0.125, 0.375, 0.0, on), 1.0);     // tension plus bending
+  EXPECT_EQ(crit(0.0, 0.0, 0.75, on), 1.0);        // peel: pull ie / 3
+  EXPECT_LT(crit(0.0, 0.0, below(0.75), on), 1.0);
+  EXPECT_EQ(crit(0.0, 0.0, 1e6, off), 0.0);        // no peeling: the pull does not count
+  EXPECT_DOUBLE_EQ(crit(0.125, 0.0, 0.6, on), 0.8);    // the larger: peel 0.8 > rupture 0.25
+  EXPECT_DOUBLE_EQ(crit(0.2, 0.0, 0.3, on), 0.64);     // rupture 0.64 > peel 0.4
+  EXPECT_EQ(crit(1.0, 3.0, 1e6, on, 0.0), 0.0);    // inv_eps = 0: never breaks
+  // >= 1 exactly where break_mechanism() breaks, on a sweep around both thresholds
+  for (double s : {0.1, below(0.25), 0.25, 0.3})
+    for (double q : {0.5, below(0.75), 0.75, 0.8})
+      EXPECT_EQ(crit(s, 0.0, q, on) >= 1.0, break_mechanism(s, 0.0, 0.0, q, ie, on) != BREAK_NONE) << s << " " << q;
+  const BreakParams none = break_params(2.0, 1.0, false, 3.0, 1.0, 0.0, false);
+  EXPECT_EQ(none.inv_peel_coef, 0.0);
+  EXPECT_EQ(on.inv_peel_coef, 1.0 / on.peel_coef);
+}
