@@ -168,6 +168,24 @@ double exact_one(const Ptrs &p, const BreakCheckRequest &c, int n, int mode, Bre
   return 2.0 * mech;
 }
 
+// The largest break_criticality() of the beams (0 for none): a second pass over them, on
+// the steps fix beam/break asks for it (BreakCheckRequest::want_max), by the same code in
+// the same clone as the loop, the exact path for the beams the loop flagged for it.
+WOODBEAM_CLONES
+double max_criticality(const Ptrs &p, const BreakCheckRequest &c, int nb)
+{
+  double m = 0.0;
+  for (int n = 0; n < nb; n++) {
+    const BeamInput b = gather(p, n);
+    const BeamState r = ((int) p.flag[n] & 1) ? beam_kernel<true>(b) : beam_kernel<false>(b);
+    const double pull = c.params.peel ? pull_of<true>(b, r, c.params) : 0.0;
+    const double k = break_criticality(break_measures(r.strain, r.phi_i, r.phi_j, pull, c.inv_eps[n], c.params),
+                                       c.params);
+    m = k > m ? k : m;
+  }
+  return m;
+}
+
 }    // namespace
 
 void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x, const double *q,
@@ -178,6 +196,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
   if (energy) out.energy.resize(nb);
   out.slow.clear();
   out.hits.clear();
+  out.crit_max = 0.0;
   if (nb <= 0) return;
   // pointers shifted so that index first of the batch is index 0 of the outputs
   const Ptrs p{b.i.data() + first,   b.j.data() + first,   b.L.data() + first,
@@ -198,7 +217,11 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
   double any = 0.0;
 #pragma omp simd reduction(+ : any)
   for (int n = 0; n < nb; n++) any += flag[n];
-  if (any == 0.0) return;
+  const bool want_max = check && check->want_max;
+  if (any == 0.0) {
+    if (want_max) out.crit_max = max_criticality(p, c, nb);
+    return;
+  }
   BreakCandidate h;
   for (int n = 0; n < nb; n++) {
     if (flag[n] == 0.0) continue;
@@ -213,6 +236,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
     h.bond += first;
     out.hits.push_back(h);
   }
+  if (want_max) out.crit_max = max_criticality(p, c, nb);
 }
 
 }    // namespace WoodBeam
