@@ -5,11 +5,14 @@ writer used by the specimen tool, the examples' scripts, the benchmarks and the 
 * read_data(path): header counts, box, and every section as a numpy array;
 * read_dump(path): the snapshots of a `dump custom` (per atom) or `dump local` (per
   entry) file, any label word (ATOMS, ENTRIES, BONDS, ...), columns by position;
-* read_events(path): the last snapshot of a fix beam/break crack dump (see events.py).
+* read_events(path): the last snapshot of a fix beam/break crack dump (see events.py);
+* trajectory_files(folder, family) / read_trajectory(...): the frames of one dump family
+  (<family>.<step>.dump) in step order, the files OVITO takes as one trajectory.
 
 Readers convert each section or snapshot with one numpy call (no per-row Python).
 """
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -192,6 +195,19 @@ def read_dump(path, last=False):
     if last:
         return _snapshot(lines, starts[-1])[0] if starts else None
     return [_snapshot(lines, k)[0] for k in starts]
+
+
+def trajectory_files(folder, family):
+    """The files <family>.<step>.dump of folder (one frame each) in step order: what OVITO's
+    file-sequence pattern <family>.*.dump takes as one trajectory (its * matches digits
+    only, so <family>.final.dump is not one of them)."""
+    files = [p for p in Path(folder).glob(f"{family}.*.dump") if p.name[len(family) + 1:-5].isdigit()]
+    return sorted(files, key=lambda p: int(p.name[len(family) + 1:-5]))
+
+
+def read_trajectory(folder, family):
+    """The snapshots of one dump family in step order (see trajectory_files)."""
+    return [snap for p in trajectory_files(folder, family) for snap in read_dump(p)]
 
 
 def read_events(path):

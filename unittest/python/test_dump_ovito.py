@@ -102,22 +102,28 @@ def test_parser_knows_the_documented_names():
 
 
 def test_decks_use_the_shared_crack_header():
-    """Both decks write their cracks dumps (series and final) with the one header."""
+    """The decks' dumps (series: examples/common/output_frames.lmp, which both decks include;
+    final: each deck) are written with the one header."""
     header = (REPO / "examples" / "common" / "crack_columns.lmp").read_text()
     m = re.search(r'^variable crack_header string "([^"]*)"', header, re.M)
     words = m.group(1).split()
     assert words[:2] == ["label", "BONDS"]
     named = dict(zip(map(int, words[3::3]), words[4::3]))
     assert words[2::3] == ["colname"] * 14 and [named[i] for i in range(1, 15)] == CRACK_COLUMNS
+    frames = (REPO / "examples" / "common" / "output_frames.lmp").read_text()
+    assert "include ${common}/crack_columns.lmp" in frames
+    assert re.search(r"^dump_modify cracks .*\$\{crack_header\}", frames, re.M)
+    assert re.search(r"^write_dump all local \S*cracks\.\*\.dump f_brk\[\*\] modify .*\$\{crack_header\}", frames, re.M)
+    # the beams dump is dump beam with its default (OVITO) header
+    assert re.search(r'^variable frame_beam_cols string "atom1 atom2 ', frames, re.M)
+    assert re.search(r"^dump beams lattice beam .*\$\{frame_beam_cols\}", frames, re.M)
+    assert not re.search(r"^dump_modify beams .*(colname|label)", frames, re.M)
     for deck in (REPO / "examples" / "common" / "tension.lmp", REPO / "examples" / "nail" / "in.nail"):
         text = deck.read_text()
-        assert "include ${common}/crack_columns.lmp" in text, deck
-        assert re.search(r"^dump_modify cracks .*\$\{crack_header\}", text, re.M), deck
+        assert "include ${common}/output_frames.lmp" in text, deck
+        assert not re.search(r"^dump ", text, re.M), deck
         assert re.search(r"^write_dump all local \S*cracks\.final\.dump f_brk\[\*\] modify \$\{crack_header\}",
                          text, re.M), deck
-        # the beams dump is dump beam with its default (OVITO) header
-        assert re.search(r"^dump beams lattice beam .* atom1 atom2 ", text, re.M), deck
-        assert not re.search(r"^dump_modify beams .*(colname|label)", text, re.M), deck
 
 
 def test_beam_and_crack_dumps_open_in_ovito(tmp_path):
