@@ -77,8 +77,7 @@ def tension_runs(tmp_path_factory):
     for c in TENSION:
         d = root / f"{c}_tension"
         (d / "in.small").write_text(
-            f'variable spec index {c}_small\nvariable tool_args index "{SMALL}"\n'
-            f"variable dump_every index 4000\ninclude in.{c}_tension\n")
+            f'variable spec index {c}_small\nvariable tool_args index "{SMALL}"\ninclude in.{c}_tension\n')
         out[c] = (d, _run(d, "in.small"))
     return out
 
