@@ -125,3 +125,17 @@ def test_one_trajectory_per_family(runs):
         steps = [ts.data["step"] for ts in u.trajectory]
     assert u.trajectory.n_frames == len(r["steps"]["nodes"])
     assert steps == r["steps"]["nodes"]
+
+
+@pytest.mark.parametrize("var, text", [(("frames", "1"), "-var frames must be >= 2"),
+                                       (("frame_check", "300"), "-var frame_check must divide the chunk")])
+def test_bad_frame_settings(tmp_path, var, text):
+    """A budget without room for the first and final state, or decisions that do not fit
+    the chunks, stop the deck with an error before the run."""
+    d = copy_examples(tmp_path, ["rt_tension"]) / "rt_tension"
+    (d / "in.small").write_text(f'variable spec index rt_small\nvariable tool_args index "{SMALL}"\n'
+                                "include in.rt_tension\n")
+    p = subprocess.run([LMP, "-in", "in.small", "-var", *var], cwd=d, capture_output=True, text=True,
+                       timeout=120, stdin=subprocess.DEVNULL)
+    assert p.returncode != 0 and f"WOODBEAM: ERROR: {text}" in p.stdout, p.stdout[-2000:]
+    assert not list((d / "out").glob("nodes.*.dump"))
