@@ -40,10 +40,11 @@ def test_event_columns_match_the_decks_colnames():
     names = dict((int(k), v) for k, v in re.findall(r"colname (\d+) (\S+?)\"?(?=\s|$)", header))
     assert names, "crack_columns.lmp names no crack-dump column"
     assert [names[k + 1] for k in range(len(names))] == list(E.DUMP_NAMES)
-    # every deck that dumps cracks uses that one header
-    for deck in ("common/tension.lmp", "nail/in.nail"):
+    # every file that dumps cracks uses that one header (the decks' dumps are in
+    # output_frames.lmp, which both include)
+    for deck in ("common/output_frames.lmp", "common/tension.lmp", "nail/in.nail"):
         text = (REPO / "examples" / deck).read_text()
-        assert "crack_columns.lmp" in text and "colname" not in text, deck
+        assert ("crack_columns.lmp" in text or "output_frames.lmp" in text) and "colname" not in text, deck
 
 
 def test_data_round_trip(tmp_path):
@@ -122,3 +123,13 @@ def test_events_by_position_whatever_the_header(tmp_path):
     (tmp_path / "w.dump").write_text(_snapshot(5, "ENTRIES", ["a", "b"], [[1, 2]]))
     with pytest.raises(ValueError, match="columns"):
         L.read_events(tmp_path / "w.dump")
+
+
+def test_trajectory_files_in_step_order(tmp_path):
+    """Numbered frames in numeric step order (not by name); the final copy and other
+    families are not part of the trajectory, as for OVITO's digit-only * pattern."""
+    for name in ("nodes.0.dump", "nodes.100.dump", "nodes.20.dump", "nodes.final.dump", "nodes.x1.dump",
+                 "beams.50.dump"):
+        (tmp_path / name).write_text("")
+    assert [p.name for p in L.trajectory_files(tmp_path, "nodes")] == ["nodes.0.dump", "nodes.20.dump",
+                                                                         "nodes.100.dump"]
