@@ -139,3 +139,22 @@ def test_bad_frame_settings(tmp_path, var, text):
                        timeout=120, stdin=subprocess.DEVNULL)
     assert p.returncode != 0 and f"WOODBEAM: ERROR: {text}" in p.stdout, p.stdout[-2000:]
     assert not list((d / "out").glob("nodes.*.dump"))
+
+
+def test_nail_frames(tmp_path):
+    """The nail deck (one run in chunks of `run every`): within the budget, first and final
+    state, the same steps in the three families; its run ends off a decision step (r_max
+    90.1: 27 531 steps), where the chunk section has nothing to decide."""
+    d = copy_examples(tmp_path, ["nail"]) / "nail"
+    (d / "in.small").write_text('variable spec index nail_small\nvariable tool_args index "--length 0.5 --width 0.5"\n'
+                                "variable r_max index 90.1\nvariable rate index 4\ninclude in.nail\n")
+    (d / "nail_metrics.py").symlink_to(REPO / "examples" / "nail" / "nail_metrics.py")
+    p = subprocess.run([LMP, "-in", "in.small", "-var", "frames", "30"], cwd=d, capture_output=True, text=True,
+                       timeout=300, stdin=subprocess.DEVNULL)
+    assert p.returncode == 0 and "ERROR" not in p.stdout, p.stdout[-3000:]
+    steps = {f: [int(x.name.split(".")[1]) for x in trajectory_files(d / "out", f)] for f in FAMILIES}
+    s = steps["nodes"]
+    assert 5 <= len(s) <= 30 and s[0] == 0 and s[-1] == 27531
+    assert all(steps[f] == s for f in FAMILIES)
+    final = read_dump(d / "out" / "nodes.final.dump")[0]
+    assert np.array_equal(read_dump(d / "out" / "nodes.27531.dump")[0].data, final.data)
