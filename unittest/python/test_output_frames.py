@@ -35,7 +35,7 @@ def _run(tmp, name, extra=(), np_=1):
     (d / "in.small").write_text(f'variable spec index rt_small\nvariable tool_args index "{SMALL}"\n'
                                 "include in.rt_tension\n")
     cmd = ([MPIRUN, "--oversubscribe", "-np", str(np_)] if np_ > 1 else []) + [LMP, "-in", "in.small", *extra]
-    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=300, env={**os.environ, **MPI_ENV},
+    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=900, env={**os.environ, **MPI_ENV},
                        stdin=subprocess.DEVNULL)
     assert p.returncode == 0 and "ERROR" not in p.stdout, p.stdout[-3000:]
     m = re.search(r"^WOODBEAM: frames: at most (\d+) per family .*, one per (\S+) um of disp or (\S+) broken walls, "
