@@ -297,7 +297,7 @@ def test_fragments_leaving_box_lost_ignore(lmp, specs, mode):
 
 
 EMPTY = """change_box all x final -10 {xhi} y final -10 230
-velocity all create 1.0 4711 dist gaussian loop geom
+velocity all create 1.0e10 4711 dist gaussian loop geom
 fix g all gear
 fix b all beam/break weibull 6 0.002 4711
 timestep 0.001
@@ -311,7 +311,10 @@ run 3000
 @pytest.mark.skipif(MPIRUN is None, reason="no mpirun")
 def test_empty_subdomains_np4_equal_np1(lmp, specs):
     """Patch in the first quarter of a 4x wider box, processors 4 1 1: three ranks own
-    no atom. Thermo (pe, ke, ebond, broken count) equals the serial run to 1e-10."""
+    no atom. Thermo (pe, ke, ebond, broken count) equals the serial run to 1e-10.
+    Hot enough (1e10 K) that most beams break and the beams are bent well above round-off:
+    at 1 K they bend by ~1e-9 rad and one rounding flip of the force sums (other order on
+    4 ranks) moves pe by ~1e-7 relative (bench/results/np1_np4_seed_study.txt)."""
     s = head(specs["block"], boundary="f f p") + EMPTY.format(xhi=4 * 230 - 10)
     r1 = lmp(s)
     r4 = lmp(s.replace("read_data", "processors 4 1 1\nread_data"), np=4)
@@ -319,6 +322,7 @@ def test_empty_subdomains_np4_equal_np1(lmp, specs):
     assert "4 by 1 by 1 MPI processor grid" in r4.text
     assert t1["Step"] == t4["Step"]
     print(f"empty subdomains: final pe {t1['PotEng'][-1]:.6g} (np1) {t4['PotEng'][-1]:.6g} (np4)")
+    assert t1["f_b[3]"][-1] >= 50, t1["f_b[3]"]    # most of the patch's ~150 beams break
     for c in ("PotEng", "KinEng", "E_bond", "f_b[3]"):
         for a, b in zip(t1[c], t4[c]):
             assert b == pytest.approx(a, rel=1e-10, abs=1e-300), (c, a, b)
