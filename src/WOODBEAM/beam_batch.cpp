@@ -4,6 +4,9 @@
 
 #include "beam_batch.h"
 
+#include <cstring>
+#include <string>
+
 // The build compiles this file with -fno-math-errno: with errno semantics GCC does not
 // vectorise sqrt (whose argument here is a sum of squares, so errno is never set).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__) && !defined(__NO_MATH_ERRNO__)
@@ -109,15 +112,18 @@ inline __attribute__((always_inline)) void batch_loop(const Ptrs &p, const Break
   }
 }
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(WOODBEAM_NO_CLONES)
-// one binary for every x86-64 cluster node: AVX-512 / AVX2+FMA / SSE2 chosen at load time
-#define WOODBEAM_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define WOODBEAM_CLONES
-#endif
+// The record of a beam that meets a criterion: the mechanism mech decided for it and
+// the values it was decided from.
+inline __attribute__((always_inline)) BreakCandidate record(const Ptrs &p, const BreakCheckRequest &c, int n,
+                                                            int mech, const BeamState &s, double pull)
+{
+  const double measure =
+      break_measure((BreakMechanism) mech, s.strain, s.phi_i, s.phi_j, pull, c.inv_eps[n], c.params);
+  return BreakCandidate{n, p.i[n], p.j[n], mech, s.strain, s.phi_i, s.phi_j, s.N, pull, measure, s.energy};
+}
 
-WOODBEAM_CLONES
-void loop_dispatch(const Ptrs &p, const BreakCheckRequest &c, int nb, int mode)
+inline __attribute__((always_inline)) void loop_modes(const Ptrs &p, const BreakCheckRequest &c, int nb,
+                                                      int mode)
 {
   switch (mode) {
     case 0: batch_loop<false, false, false>(p, c, nb); break;
@@ -129,24 +135,56 @@ void loop_dispatch(const Ptrs &p, const BreakCheckRequest &c, int nb, int mode)
   }
 }
 
-// The record of a beam that meets a criterion: the mechanism mech decided for it and
-// the values it was decided from.
-inline __attribute__((always_inline)) BreakCandidate record(const Ptrs &p, const BreakCheckRequest &c, int n,
-                                                            int mech, const BeamState &s, double pull)
-{
-  const double measure =
-      break_measure((BreakMechanism) mech, s.strain, s.phi_i, s.phi_j, pull, c.inv_eps[n], c.params);
-  return BreakCandidate{n, p.i[n], p.j[n], mech, s.strain, s.phi_i, s.phi_j, s.N, pull, measure, s.energy};
-}
-
-// A series-path beam the loop found breaking (mech): evaluated again by the same code in
-// the same clone as the loop, for its record.
-WOODBEAM_CLONES
-BreakCandidate series_record(const Ptrs &p, const BreakCheckRequest &c, int n, int mech)
+// A series-path beam the loop found breaking (mech): evaluated again by the same code,
+// compiled for the same instruction set as the loop, for its record.
+inline __attribute__((always_inline)) BreakCandidate series_record_of(const Ptrs &p, const BreakCheckRequest &c,
+                                                                      int n, int mech)
 {
   const BeamInput b = gather(p, n);
   const BeamState s = beam_kernel<false>(b);
   return record(p, c, n, mech, s, c.params.peel ? pull_of<true>(b, s, c.params) : 0.0);
+}
+
+// One copy of the loop and of its record per instruction-set level: AVX-512 / AVX2+FMA /
+// SSE2 (one binary for every x86-64 node), chosen once at the first call (the best the
+// CPU runs, or WOODBEAM_BEAM_ISA, see beam_batch_select_isa()).
+struct IsaLevel {
+  const char *name;
+  void (*loop)(const Ptrs &, const BreakCheckRequest &, int, int);
+  BreakCandidate (*series_record)(const Ptrs &, const BreakCheckRequest &, int, int);
+  bool (*runs_here)();
+};
+
+#define WOODBEAM_LEVEL(NAME, ATTR)                                                               \
+  ATTR void loop_##NAME(const Ptrs &p, const BreakCheckRequest &c, int nb, int mode)             \
+  {                                                                                              \
+    loop_modes(p, c, nb, mode);                                                                  \
+  }                                                                                              \
+  ATTR BreakCandidate series_record_##NAME(const Ptrs &p, const BreakCheckRequest &c, int n, int mech) \
+  {                                                                                              \
+    return series_record_of(p, c, n, mech);                                                      \
+  }
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(WOODBEAM_NO_CLONES)
+WOODBEAM_LEVEL(v4, __attribute__((target("arch=x86-64-v4"))))
+WOODBEAM_LEVEL(v3, __attribute__((target("arch=x86-64-v3"))))
+WOODBEAM_LEVEL(v1, )
+const IsaLevel LEVELS[] = {
+    {"x86-64-v4", loop_v4, series_record_v4, [] { return __builtin_cpu_supports("x86-64-v4") > 0; }},
+    {"x86-64-v3", loop_v3, series_record_v3, [] { return __builtin_cpu_supports("x86-64-v3") > 0; }},
+    {"default", loop_v1, series_record_v1, [] { return true; }}};
+#else
+WOODBEAM_LEVEL(v1, )
+const IsaLevel LEVELS[] = {{"default", loop_v1, series_record_v1, [] { return true; }}};
+#endif
+#undef WOODBEAM_LEVEL
+
+const IsaLevel *level = nullptr;    // the level in use (set at the first call)
+
+const IsaLevel &isa_level()
+{
+  if (!level) beam_batch_select_isa(nullptr);
+  return *level;
 }
 
 // The same beam with atan2 (loads into the outputs); returns its flag (0, 2, 4) and, for
@@ -170,6 +208,36 @@ double exact_one(const Ptrs &p, const BreakCheckRequest &c, int n, int mode, Bre
 
 }    // namespace
 
+int beam_batch_select_isa(const char *name)
+{
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(WOODBEAM_NO_CLONES)
+  __builtin_cpu_init();
+#endif
+  for (const IsaLevel &l : LEVELS) {
+    if (name && std::strcmp(name, l.name) != 0) continue;
+    if (!l.runs_here()) {
+      if (name) return -1;
+      continue;
+    }
+    level = &l;
+    return 0;
+  }
+  return -2;
+}
+
+const char *beam_batch_isa()
+{
+  return isa_level().name;
+}
+
+const char *beam_batch_isa_names()
+{
+  static std::string names;
+  if (names.empty())
+    for (const IsaLevel &l : LEVELS) names += (names.empty() ? "" : ", ") + std::string(l.name);
+  return names.c_str();
+}
+
 void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x, const double *q,
                        bool energy, const BreakCheckRequest *check, BeamBatchOut &out)
 {
@@ -191,7 +259,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
   if (check) c.inv_eps += first;
   if (!check) c.params.peel = 0;
   const int mode = (energy ? 1 : 0) | (check ? 2 : 0) | (c.params.peel ? 4 : 0);
-  loop_dispatch(p, c, nb, mode);
+  isa_level().loop(p, c, nb, mode);
   // flags are 0 for almost every beam: a vectorised sum first (a reduction inside the
   // beam loop keeps GCC from vectorising some of its variants)
   double *flag = out.flag.data();
@@ -209,7 +277,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
     }
     const int mech = (int) flag[n] >> 1;
     if (mech == BREAK_NONE) continue;
-    if (!exact) h = series_record(p, c, n, mech);
+    if (!exact) h = isa_level().series_record(p, c, n, mech);
     h.bond += first;
     out.hits.push_back(h);
   }

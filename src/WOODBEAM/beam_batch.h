@@ -56,6 +56,16 @@ struct BeamBatchOut {
 void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x, const double *q,
                        bool energy, const BreakCheckRequest *check, BeamBatchOut &out);
 
+// The instruction-set level the loop is compiled for and runs with (x86-64 with GCC:
+// "x86-64-v4" (AVX-512), "x86-64-v3" (AVX2 + FMA), "default" (SSE2); elsewhere
+// "default"). Without a call of beam_batch_select_isa() the first loop picks the best
+// level the CPU runs. The levels round differently (FMA): results agree to round-off.
+const char *beam_batch_isa();
+const char *beam_batch_isa_names();    // every level of this build, best first
+// Use level name (nullptr: the best the CPU runs). Returns 0, -1 if this CPU cannot run
+// it (the level in use is unchanged), -2 if the build has no level of that name.
+int beam_batch_select_isa(const char *name);
+
 }    // namespace WoodBeam
 
 #endif

@@ -63,11 +63,13 @@ class BondTimoshenko : public Bond {
   WoodBeam::BeamBatchOut bout;     // per-beam loads of the current step
   bigint batch_stamp;              // neighbor->ncalls of the batch's bondlist
   std::vector<double> gersh_rows;    // omega_max_sq(): 2 row sums per atom (incl. ghosts)
+  int isa_logged = 0;                        // 1: the loop's level is in the log
   int check_pending;                         // 1: the next compute() checks breaking
   WoodBeam::BreakCheckRequest check_request;
   std::vector<WoodBeam::BreakCandidate> candidates;
 
   void allocate();
+  void select_isa();
   void set_section(int type);    // section[type] from E, G, w, depth
   void store_data();
   void build_batch();
