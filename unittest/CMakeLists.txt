@@ -9,7 +9,7 @@ endif()
 add_library(woodbeam_mech STATIC ${CMAKE_SOURCE_DIR}/src/WOODBEAM/beam_batch.cpp)
 target_include_directories(woodbeam_mech PUBLIC ${CMAKE_SOURCE_DIR}/src/WOODBEAM)
 target_compile_options(woodbeam_mech PRIVATE
-  $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno -fopenmp-simd>)
+  $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno -fno-trapping-math -fopenmp-simd>)
 foreach(_src ${_cpp_tests})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})

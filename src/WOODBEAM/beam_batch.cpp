@@ -7,10 +7,14 @@
 #include <cstring>
 #include <string>
 
-// The build compiles this file with -fno-math-errno: with errno semantics GCC does not
-// vectorise sqrt (whose argument here is a sum of squares, so errno is never set).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__) && !defined(__NO_MATH_ERRNO__)
-#warning "beam_batch.cpp: compile with -fno-math-errno, or the beam loop is not vectorised"
+// The build compiles this file with -fno-math-errno and -fno-trapping-math (values are
+// the same): with errno semantics GCC does not vectorise sqrt (whose argument here is a
+// sum of squares, so errno is never set); with trap semantics it does not if-convert the
+// breaking check (a multiply it moves under a select "could trap"), so the checking loop
+// vectorises only in the AVX-512 copy, which has masked instructions.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__) && \
+    (!defined(__NO_MATH_ERRNO__) || !defined(__NO_TRAPPING_MATH__))
+#warning "beam_batch.cpp: compile with -fno-math-errno -fno-trapping-math, or the beam loop is not vectorised"
 #endif
 
 namespace WoodBeam {

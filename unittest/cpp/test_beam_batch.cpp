@@ -8,7 +8,8 @@
 //  * the breaking decision (one threshold 1/eps_d per beam) is break_mechanism() of the
 //    scalar beam; for beams within a few ulps of a threshold, the recorded candidates
 //    carry the loop's own decision and values that reproduce it;
-//  * zero-stiffness (broken) beams give zero loads; an empty batch is fine.
+//  * zero-stiffness (broken) beams give zero loads; an empty batch is fine;
+//  * the same at every instruction-set level of the build that the CPU runs.
 
 #include "beam_batch.h"
 
@@ -16,7 +17,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 using namespace WoodBeam;
@@ -285,7 +288,7 @@ void check_threshold_scan(const Scene &s0, const std::vector<BreakCandidate> &be
 // Beams within a few ulps of the rupture threshold (peel off; peel met as well) and of
 // the peel threshold (rupture far): the loop's decision on either side is exactly
 // break_mechanism() of the values it records, and the candidates carry that decision.
-TEST(BeamBatch, RecordedMechanismIsTheLoopDecision)
+static void recorded_mechanism_scan()
 {
   const Scene s0 = make_scene(60, 0.35, 6);    // series and exact-path beams
   const int nb0 = s0.batch.size();
@@ -320,6 +323,52 @@ TEST(BeamBatch, RecordedMechanismIsTheLoopDecision)
   check_threshold_scan(s0, beams, ie_rupture, peel_off, BREAK_NONE, BREAK_RUPTURE);
   check_threshold_scan(s0, beams, ie_rupture, peel_on, BREAK_PEEL, BREAK_RUPTURE);
   check_threshold_scan(s0, beams, ie_peel, peel_on, BREAK_NONE, BREAK_PEEL);
+}
+
+TEST(BeamBatch, RecordedMechanismIsTheLoopDecision)
+{
+  recorded_mechanism_scan();
+}
+
+// Every instruction-set level of the build that this CPU runs (beam_batch_select_isa):
+// loads to 1e-12 of the scalar beam, for the series and the exact path, and the recorded
+// decisions; a level the CPU cannot run is refused (-1) and said, an unknown name (-2).
+TEST(BeamBatch, EveryLevelThisCpuRuns)
+{
+  std::vector<std::string> levels;
+  std::string names = beam_batch_isa_names();
+  for (size_t a = 0, b; a < names.size(); a = b + 2) {
+    b = std::min(names.find(", ", a), names.size());
+    levels.push_back(names.substr(a, b - a));
+  }
+  ASSERT_FALSE(levels.empty());
+  EXPECT_EQ(levels.back(), "default");
+  const std::string best = beam_batch_isa();
+  EXPECT_EQ(beam_batch_select_isa("no-such-level"), -2);
+  EXPECT_EQ(best, beam_batch_isa());
+  int ran = 0;
+  for (const std::string &name : levels) {
+    const int err = beam_batch_select_isa(name.c_str());
+    if (err == -1) {
+      std::printf("[ level    ] %s: this CPU cannot run it, not tested\n", name.c_str());
+      EXPECT_NE(name, best);
+      continue;
+    }
+    ASSERT_EQ(err, 0) << name;
+    EXPECT_EQ(name, beam_batch_isa());
+    if (ran++ == 0) EXPECT_EQ(name, best);    // the automatic choice: the best level that runs
+    std::printf("[ level    ] %s\n", name.c_str());
+    for (const double rot : {0.15, 3.0}) {
+      const Scene s = make_scene(1003, rot, 11);
+      BeamBatchOut out;
+      beam_batch_forces(s.batch, 0, s.batch.size(), s.x.data(), s.q.data(), true, nullptr, out);
+      expect_same_loads(s, out, 1e-12);
+    }
+    recorded_mechanism_scan();
+  }
+  EXPECT_GE(ran, 1);
+  EXPECT_EQ(beam_batch_select_isa(nullptr), 0);
+  EXPECT_EQ(best, beam_batch_isa());
 }
 
 TEST(BeamBatch, ChunksGiveTheSameResultsAsOnePass)

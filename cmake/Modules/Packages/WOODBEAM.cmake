@@ -41,6 +41,8 @@ file(GLOB _wb_sources CONFIGURE_DEPENDS ${LAMMPS_SOURCE_DIR}/WOODBEAM/[^.]*.cpp)
 # objects stay those of a LAMMPS without WOODBEAM, for ccache)
 set_property(SOURCE ${_wb_sources} APPEND PROPERTY COMPILE_DEFINITIONS
   WOODBEAM_LAMMPS_VERSION_NUMBER=${_wb_number})
-# the SIMD beam loop vectorises only without errno semantics
+# the SIMD beam loop vectorises only without errno semantics, and its breaking check
+# (selects after multiplies that might trap) without AVX-512 only without trap semantics;
+# neither option changes a computed value
 set_property(SOURCE ${LAMMPS_SOURCE_DIR}/WOODBEAM/beam_batch.cpp APPEND PROPERTY COMPILE_OPTIONS
-  "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fopenmp-simd>")
+  "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fno-trapping-math;-fopenmp-simd>")
