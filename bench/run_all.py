@@ -72,8 +72,10 @@ def summary(res):
     if d:
         for n, v in d.get("sizes", {}).items():
             r = v.get("ratios", {})
-            print(f"bond ({n} nodes): bpm/timoshenko Bond time {r.get('bpm_over_timoshenko_bond', 0):.2f}, "
-                  f"timoshenko/harmonic {r.get('timoshenko_over_harmonic_bond', 0):.2f}")
+            lv = d.get("levels", {}).get("auto", "?")
+            print(f"bond ({n} nodes, loop {lv}): bpm/timoshenko Bond time {r.get('bpm_over_timoshenko_bond', 0):.2f}, "
+                  f"timoshenko/harmonic {r.get('timoshenko_over_harmonic_bond', 0):.2f}, "
+                  f"whole step scene/(harmonic + nve) {r.get('scene_over_harmonic_loop', 0):.2f}")
     d = load("gear_vs_verlet.json")
     if d and "cost" in d:
         print(f"gear: cost per step gear/verlet {d['cost'].get('ratio_step', 0):.2f} "
