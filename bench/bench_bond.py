@@ -326,6 +326,8 @@ def main():
     base_lmp = snapshot(args.base_lmp, work / "bin-base") if args.base_lmp else None
     results = dict(lmp=find_lmp(), base_lmp=args.base_lmp, host=platform.node(), cpu=cpu_info(),
                    command="/usr/bin/python3 bench/bench_bond.py " + " ".join(sys.argv[1:]),
+                   git=subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"], capture_output=True,
+                                      text=True).stdout.strip(),
                    date=time.strftime("%Y-%m-%d %H:%M:%S"), loadavg_start=os.getloadavg(), sizes={})
     for nodes in args.sizes:
         lat = lattice_for(nodes)
