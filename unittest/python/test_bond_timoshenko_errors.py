@@ -119,3 +119,16 @@ def test_bond_created_after_first_run(lmp):
               "bond_style timoshenko\nbond_coeff 1 1000.0 2.0 1.0\nrun 0\n"
               "create_bonds single/bond 1 1 3\nrun 0\n", check=False, timeout=60)
     check_error(res, "beam 1-3 has no reference state")
+
+
+@pytest.mark.parametrize("level, text", [("no-such-level", "is not a level of this build ("),
+                                         ("default", None)])
+def test_forced_instruction_set_level(lmp, monkeypatch, level, text):
+    """WOODBEAM_BEAM_ISA (benchmarks): an unknown level is an ERROR that lists the build's
+    levels; a level the CPU runs is used and named in the log."""
+    monkeypatch.setenv("WOODBEAM_BEAM_ISA", level)
+    res = lmp(script(lmp.dir), check=text is None, timeout=60)
+    if text:
+        check_error(res, text)
+    else:
+        assert f"beam loop compiled for {level} (levels of this build:" in res.text
