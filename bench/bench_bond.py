@@ -265,8 +265,11 @@ def measure(lmp, base_lmp, d, dt, nb, variants, repeat, target):
     step_scale = {"bpm": 0.25, "harmonic": 4.0}
     base = max(20, int(target / nb))
     best, runs = {}, {}
+    names = list(variants)
     for rep in range(repeat):
-        for v, isa in variants.items():
+        # the order rotates from one round to the next: no variant always runs first
+        for v in names[rep % len(names):] + names[:rep % len(names)]:
+            isa = variants[v]
             nsteps = max(10, int(base * step_scale.get(base_style(v), 1.0)))
             r = run(base_lmp if v == "timoshenko_base" else lmp, d, v, dt, nsteps, isa=isa)
             assert r["nbonds"] == nb
