@@ -149,6 +149,24 @@ inline __attribute__((always_inline)) BreakCandidate series_record_of(const Ptrs
   return record(p, c, n, mech, s, c.params.peel ? pull_of<true>(b, s, c.params) : 0.0);
 }
 
+// The largest break_criticality() of the beams (0 for none): a second pass over them, on
+// the steps fix beam/break asks for it (BreakCheckRequest::want_max), by the same code at
+// the same instruction-set level as the loop, the exact path for the beams the loop
+// flagged for it.
+inline __attribute__((always_inline)) double max_criticality_of(const Ptrs &p, const BreakCheckRequest &c, int nb)
+{
+  double m = 0.0;
+  for (int n = 0; n < nb; n++) {
+    const BeamInput b = gather(p, n);
+    const BeamState r = ((int) p.flag[n] & 1) ? beam_kernel<true>(b) : beam_kernel<false>(b);
+    const double pull = c.params.peel ? pull_of<true>(b, r, c.params) : 0.0;
+    const double k = break_criticality(break_measures(r.strain, r.phi_i, r.phi_j, pull, c.inv_eps[n], c.params),
+                                       c.params);
+    m = k > m ? k : m;
+  }
+  return m;
+}
+
 // One copy of the loop and of its record per instruction-set level: AVX-512 / AVX2+FMA /
 // SSE2 (one binary for every x86-64 node), chosen once at the first call (the best the
 // CPU runs, or WOODBEAM_BEAM_ISA, see beam_batch_select_isa()).
@@ -156,6 +174,7 @@ struct IsaLevel {
   const char *name;
   void (*loop)(const Ptrs &, const BreakCheckRequest &, int, int);
   BreakCandidate (*series_record)(const Ptrs &, const BreakCheckRequest &, int, int);
+  double (*max_criticality)(const Ptrs &, const BreakCheckRequest &, int);
   bool (*runs_here)();
 };
 
@@ -167,6 +186,10 @@ struct IsaLevel {
   ATTR BreakCandidate series_record_##NAME(const Ptrs &p, const BreakCheckRequest &c, int n, int mech) \
   {                                                                                              \
     return series_record_of(p, c, n, mech);                                                      \
+  }                                                                                              \
+  ATTR double max_criticality_##NAME(const Ptrs &p, const BreakCheckRequest &c, int nb)         \
+  {                                                                                              \
+    return max_criticality_of(p, c, nb);                                                         \
   }
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(WOODBEAM_NO_CLONES)
@@ -174,12 +197,12 @@ WOODBEAM_LEVEL(v4, __attribute__((target("arch=x86-64-v4"))))
 WOODBEAM_LEVEL(v3, __attribute__((target("arch=x86-64-v3"))))
 WOODBEAM_LEVEL(v1, )
 const IsaLevel LEVELS[] = {
-    {"x86-64-v4", loop_v4, series_record_v4, [] { return __builtin_cpu_supports("x86-64-v4") > 0; }},
-    {"x86-64-v3", loop_v3, series_record_v3, [] { return __builtin_cpu_supports("x86-64-v3") > 0; }},
-    {"default", loop_v1, series_record_v1, [] { return true; }}};
+    {"x86-64-v4", loop_v4, series_record_v4, max_criticality_v4, [] { return __builtin_cpu_supports("x86-64-v4") > 0; }},
+    {"x86-64-v3", loop_v3, series_record_v3, max_criticality_v3, [] { return __builtin_cpu_supports("x86-64-v3") > 0; }},
+    {"default", loop_v1, series_record_v1, max_criticality_v1, [] { return true; }}};
 #else
 WOODBEAM_LEVEL(v1, )
-const IsaLevel LEVELS[] = {{"default", loop_v1, series_record_v1, [] { return true; }}};
+const IsaLevel LEVELS[] = {{"default", loop_v1, series_record_v1, max_criticality_v1, [] { return true; }}};
 #endif
 #undef WOODBEAM_LEVEL
 
@@ -208,24 +231,6 @@ double exact_one(const Ptrs &p, const BreakCheckRequest &c, int n, int mode, Bre
   const double mech = break_mechanism<double>(r.strain, r.phi_i, r.phi_j, pull, c.inv_eps[n], c.params);
   if (mech != 0.0) rec = record(p, c, n, (int) mech, r, pull);
   return 2.0 * mech;
-}
-
-// The largest break_criticality() of the beams (0 for none): a second pass over them, on
-// the steps fix beam/break asks for it (BreakCheckRequest::want_max), by the same code in
-// the same clone as the loop, the exact path for the beams the loop flagged for it.
-WOODBEAM_CLONES
-double max_criticality(const Ptrs &p, const BreakCheckRequest &c, int nb)
-{
-  double m = 0.0;
-  for (int n = 0; n < nb; n++) {
-    const BeamInput b = gather(p, n);
-    const BeamState r = ((int) p.flag[n] & 1) ? beam_kernel<true>(b) : beam_kernel<false>(b);
-    const double pull = c.params.peel ? pull_of<true>(b, r, c.params) : 0.0;
-    const double k = break_criticality(break_measures(r.strain, r.phi_i, r.phi_j, pull, c.inv_eps[n], c.params),
-                                       c.params);
-    m = k > m ? k : m;
-  }
-  return m;
 }
 
 }    // namespace
@@ -291,7 +296,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
   for (int n = 0; n < nb; n++) any += flag[n];
   const bool want_max = check && check->want_max;
   if (any == 0.0) {
-    if (want_max) out.crit_max = max_criticality(p, c, nb);
+    if (want_max) out.crit_max = isa_level().max_criticality(p, c, nb);
     return;
   }
   BreakCandidate h;
@@ -308,7 +313,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
     h.bond += first;
     out.hits.push_back(h);
   }
-  if (want_max) out.crit_max = max_criticality(p, c, nb);
+  if (want_max) out.crit_max = isa_level().max_criticality(p, c, nb);
 }
 
 }    // namespace WoodBeam
