@@ -1,0 +1,124 @@
+"""Linear elastic solve of a tension specimen for a unit pull (the deck's protocol elastic).
+
+The specimen's beams (the data file's bonds, bond_style timoshenko coefficients
+E, w, depth, G: A = w depth, I = depth w^3 / 12) and, for ``--grips fix``, the ties of
+fix beam/grip (molecule 2 / 3 to the left / right loading point, the section of the
+tie bond types of the JSON sidecar) are assembled with the linear 2D Timoshenko
+element of tools/beamref/element.py (the small-displacement limit of the corotational
+bond). Boundary conditions of tension.lmp: the left loading point held in x, y, the
+right one moved by 1 in x with y held, both free to rotate; every node free in the
+plane. The result is per atom (ux, uy, theta) per unit pull displacement.
+"""
+import json
+import os
+import sys
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from .lammps_io import read_data
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from beamref.element import local_stiffness  # noqa: E402  (the independent element)
+
+
+def element_matrices(E, G, w, depth, xi, xj):
+    """(m, 6, 6) global element stiffnesses of m beams from xi to xj (m, 2)."""
+    d = xj - xi
+    L = np.hypot(d[:, 0], d[:, 1])
+    c, s = d[:, 0] / L, d[:, 1] / L
+    A, I = w * depth, depth * w ** 3 / 12.0
+    Kl = np.stack([local_stiffness(*p) for p in zip(E, G, A, I, L)])
+    T = np.zeros((len(L), 6, 6))
+    for o in (0, 3):
+        T[:, o, o] = T[:, o + 1, o + 1] = c
+        T[:, o, o + 1] = s
+        T[:, o + 1, o] = -s
+        T[:, o + 2, o + 2] = 1.0
+    return np.einsum("mji,mjk,mkl->mil", T, Kl, T)
+
+
+def beams(data, meta):
+    """(i, j, E, G, w, depth) arrays of atom indices (rows of data['atoms']) of every
+    beam: the bonds, and for grips fix the ties of each border node to its loading point."""
+    at = data["atoms"]
+    row = np.full(int(at[:, 0].max()) + 1, -1, dtype=np.int64)
+    row[at[:, 0].astype(np.int64)] = np.arange(len(at))
+    coeff = {int(r[0]): r[1:] for r in data["bond_coeffs"]}
+    b = data.get("bonds", np.zeros((0, 4), np.int64))
+    i, j, types = row[b[:, 2]], row[b[:, 3]], list(b[:, 1])
+    lp = meta["loading_points"]
+    ties = lp.get("ties", {})
+    if ties.get("grips") == "fix":
+        bt = meta["bond_types"]
+        mol = at[:, 1].astype(np.int64)
+        for side, t in (("left", bt["tie_left"]), ("right", bt["tie_right"])):
+            nodes = np.flatnonzero(mol == ties[f"molecule_{side}"])
+            i = np.concatenate([i, nodes])
+            j = np.concatenate([j, np.full(len(nodes), row[lp[f"{side}_id"]])])
+            types += [t] * len(nodes)
+    c = np.array([coeff[int(t)] for t in types])
+    G = c[:, 3] if c.shape[1] > 3 else 0.5 * c[:, 0]
+    return i, j, c[:, 0], G, c[:, 1], c[:, 2]
+
+
+def stiffness(data, meta):
+    """Global sparse stiffness (3n x 3n, DOFs x, y, theta per atom row)."""
+    pos = data["atoms"][:, 5:7]
+    i, j, E, G, w, depth = beams(data, meta)
+    Ke = element_matrices(E, G, w, depth, pos[i], pos[j])
+    dof = np.concatenate([3 * i[:, None] + np.arange(3), 3 * j[:, None] + np.arange(3)], axis=1)
+    rows = np.repeat(dof, 6, axis=1).ravel()
+    cols = np.tile(dof, (1, 6)).ravel()
+    n = 3 * len(pos)
+    return sp.csr_matrix((Ke.ravel(), (rows, cols)), shape=(n, n))
+
+
+def unit_pull(data, meta):
+    """Per atom row (ux, uy, theta) for a unit pull of the right loading point, and the
+    pull force (the reaction on the right loading point, x) per unit displacement."""
+    K = stiffness(data, meta)
+    at = data["atoms"]
+    lp = meta["loading_points"]
+    rid = {int(a): r for r, a in enumerate(at[:, 0])}
+    left, right = rid[lp["left_id"]], rid[lp["right_id"]]
+    n = K.shape[0]
+    fixed = np.array([3 * left, 3 * left + 1, 3 * right, 3 * right + 1])
+    u = np.zeros(n)
+    u[3 * right] = 1.0
+    free = np.setdiff1d(np.arange(n), fixed)
+    deg = np.asarray(abs(K).sum(axis=1)).ravel()
+    if np.any(deg[free] == 0.0):
+        raise ValueError("atoms without beams: the stiffness is singular")
+    Kff = K[free][:, free].tocsc()
+    u[free] = spla.spsolve(Kff, -K[free] @ u)
+    return u.reshape(-1, 3), float((K @ u)[3 * right])
+
+
+def write_atomfiles(stem, ids, u):
+    """Three LAMMPS atomfiles (variable atomfile) STEM_ux.atom, _uy, _th (radians)."""
+    for k, name in enumerate(("ux", "uy", "th")):
+        with open(f"{stem}_{name}.atom", "w") as fh:
+            fh.write(f"# woodspec elastic_start: {name} per unit pull displacement\n{len(ids)}\n")
+            np.savetxt(fh, np.column_stack([ids, u[:, k]]), fmt="%d %.12e")
+
+
+def main(argv=None):
+    import argparse
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("data", help="the specimen's LAMMPS data file")
+    ap.add_argument("--json", default=None, help="JSON sidecar (default: data file with .json)")
+    ap.add_argument("-o", "--out", required=True, help="stem of the atomfiles (_ux/_uy/_th.atom)")
+    a = ap.parse_args(argv)
+    data = read_data(a.data)
+    with open(a.json or os.path.splitext(a.data)[0] + ".json") as fh:
+        meta = json.load(fh)
+    u, k = unit_pull(data, meta)
+    write_atomfiles(a.out, data["atoms"][:, 0].astype(np.int64), u)
+    print(f"WOODBEAM: elastic start: unit pull solved for {len(u)} atoms, stiffness {k:.6g} nN/um")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
