@@ -67,6 +67,9 @@ VARIANTS = {
                                         dt=0.0008, crit_slow=0.85),
     "adapt_f4_r9_v0.05_dt0.0016": dict(protocol="adaptive", fast=4.0, t_ramp=9.0, t_brake=9.0, vel=0.05,
                                        dt=0.0016, crit_slow=0.8),
+    # static elastic pre-load to a criticality es_target, then vel (examples/common/elastic_start.lmp)
+    "elastic_c0.7_v0.1_dt0.0008": dict(protocol="elastic", es_target=0.7, vel=0.1, dt=0.0008),
+    "elastic_c0.5_v0.1_dt0.0008": dict(protocol="elastic", es_target=0.5, vel=0.1, dt=0.0008),
 }
 # the variant that is the decks' default at this size (marked in the plot)
 DECK_DEFAULT = {"default": "const_v0.1_dt0.0008", "large": None}
@@ -100,7 +103,8 @@ def broken_walls(ev):
 def run_case(preset, size, seed, var, np_=1, fresh=False):
     """Run (or read back) one case: peak, displacement at the peak, counts, broken set,
     steps, wall and loop time, the dt the deck printed."""
-    data, _ = C.specimen(preset, f"{preset}_{size}", ["--size", size])
+    # the decks' default grips (fix beam/grip; the specimen tool's default is tie bonds)
+    data, _ = C.specimen(preset, f"{preset}_{size}", ["--size", size, "--grips", "fix"])
     deck = deck_text(preset, data.stem, seed, var)
     # the key leaves out the history hook (runs made before it was added stay valid)
     key = hashlib.sha1((deck.replace("variable hook_run index hookhistory\n", "") + f"np{np_}").encode()).hexdigest()[:12]

@@ -1,0 +1,95 @@
+"""The static elastic start of the tension decks (-var protocol elastic:
+tools/woodspec/elastic_start.py, examples/common/elastic_start.lmp) on a small notched RT
+specimen with the examples' own deck.
+
+* The linear solve against LAMMPS: the deck applies the unit-pull solution scaled to a
+  small pre-load (criticality 0.01, well inside the linear range); the forces and torques
+  LAMMPS' beams and grips (fix beam/grip) then leave on the free nodes vanish relative
+  to the pull load (an unsolved or misassembled field leaves loads of the order of the
+  pull load per node), the held loading point carries the pull load, and the pull load
+  over the pre-load is the solver's stiffness.
+* The deck path: pre-load to the default criticality target (0.7) within its tolerance,
+  pulled on at vel from there; the load-displacement curve starts at the pre-load and
+  the first wall breaks later; peak and displacement at the peak agree with the
+  constant protocol (ramp from rest) to 1 % (measured: 0.04 %, 0.01 %).
+"""
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import LMP, REPO
+
+sys.path.insert(0, str(REPO / "tools"))
+from woodspec.lammps_io import read_dump  # noqa: E402
+
+TOOL_ARGS = "--length 0.6 --width 0.3 --notch-depth 0.075 --notch-width 0.03"
+HOOK = "write_dump all custom out/preload.dump id type fx fy tqz modify sort id\n"
+
+
+def run(root, name, **var):
+    d = root / name
+    d.mkdir()
+    args = dict(preset="rt", spec="small", tool_args=f'"{TOOL_ARGS}"', nsteps_max=60000, chunk=250,
+                dump_every=10 ** 8, final="no", vel=0.1, dt=0.0008)
+    args.update(var)
+    if args.get("hook_run") == "hookforces":
+        (d / "hookforces.lmp").write_text(HOOK)
+    cmd = [LMP, "-in", "../common/tension.lmp", "-log", "log.lammps"]
+    for k, v in args.items():
+        cmd += ["-var", k, str(v)]
+    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=900, stdin=subprocess.DEVNULL)
+    log = (d / "log.lammps").read_text() if (d / "log.lammps").exists() else ""
+    assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
+    return p.stdout + log, d
+
+
+def curve(d):
+    return np.genfromtxt(d / "out" / "small_load_displacement.csv", delimiter=",", names=True)
+
+
+@pytest.fixture(scope="module")
+def root(tmp_path_factory):
+    r = tmp_path_factory.mktemp("elastic")
+    (r / "common").symlink_to(REPO / "examples" / "common")
+    (r.parent / "tools").exists() or (r.parent / "tools").symlink_to(REPO / "tools")
+    return r
+
+
+def test_linear_solve_leaves_no_load_on_the_free_nodes(root):
+    log, d = run(root, "linear", protocol="elastic", es_target=0.01, nsteps_max=250, hook_run="hookforces")
+    k = float(re.search(r"unit pull solved for \d+ atoms, stiffness (\S+) nN/um", log).group(1))
+    m = re.findall(r"^WOODBEAM: elastic start: pre-load (\S+) um, criticality (\S+) .* load (\S+) nN$", log, re.M)
+    s, c, load = map(float, m[-1])
+    assert abs(c - 0.01) <= 0.01 * 0.01 + 1e-12 and 0.0 < s < 0.05, m
+    f = read_dump(d / "out" / "preload.dump", last=True)
+    typ = f.column("type")
+    free = typ == 1
+    fmax = np.abs(np.column_stack([f.column("fx"), f.column("fy")])[free]).max()
+    assert fmax < 2e-3 * load, (fmax, load)
+    # a torque over the longest wall (~25 um) is a force
+    assert np.abs(f.column("tqz")[free]).max() / 25.0 < 2e-3 * load
+    np.testing.assert_allclose(load / s, k, rtol=2e-3)
+    ld = curve(d)
+    np.testing.assert_allclose(ld["load_left_nN"][0], ld["load_nN"][0], rtol=2e-3)   # held = pulled
+
+
+def test_deck_preloads_to_the_target_and_pulls_to_failure(root):
+    log, d = run(root, "elastic", protocol="elastic")
+    m = re.search(r"^WOODBEAM: elastic start: pre-loaded to (\S+) um \(criticality (\S+), target (\S+)\)", log, re.M)
+    s, c, target = map(float, m.groups())
+    assert target == 0.7 and abs(c - target) <= 0.01 * target, m.group(0)
+    v = [float(x) for x in re.findall(r"^velocity right set ([-+.eE0-9]+) 0\.0 0\.0$", log, re.M)]
+    assert v and all(x == 0.1 for x in v)                  # no ramp
+    ld = curve(d)
+    np.testing.assert_allclose(ld["disp_um"][0], s, rtol=2e-5)      # (printed to 5 digits)
+    # the displacement counts the pre-load
+    assert ld["ruptures"][0] + ld["peels"][0] == 0 and ld["ruptures"][-1] > 0
+    ref = curve(run(root, "constant", protocol="constant")[1])
+    i, j = np.argmax(ld["load_nN"]), np.argmax(ref["load_nN"])
+    np.testing.assert_allclose(ld["load_nN"][i], ref["load_nN"][j], rtol=0.01)
+    np.testing.assert_allclose(ld["disp_um"][i], ref["disp_um"][j], rtol=0.01)
+    assert len(ld) < 0.3 * len(ref)                        # the elastic ramp skipped
+
