@@ -4,7 +4,7 @@ The specimen's beams (the data file's bonds, bond_style timoshenko coefficients
 E, w, depth, G: A = w depth, I = depth w^3 / 12) and, for ``--grips fix``, the ties of
 fix beam/grip (molecule 2 / 3 to the left / right loading point, the section of the
 tie bond types of the JSON sidecar) are assembled with the linear 2D Timoshenko
-element of tools/beamref/element.py (the small-displacement limit of the corotational
+element of tools/beamref (frame.py, element.py; the small-displacement limit of the corotational
 bond). Boundary conditions of tension.lmp: the left loading point held in x, y, the
 right one moved by 1 in x with y held, both free to rotate; every node free in the
 plane. The result is per atom (ux, uy, theta) per unit pull displacement.
@@ -20,23 +20,7 @@ import scipy.sparse.linalg as spla
 from .lammps_io import read_data
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from beamref.element import local_stiffness  # noqa: E402  (the independent element)
-
-
-def element_matrices(E, G, w, depth, xi, xj):
-    """(m, 6, 6) global element stiffnesses of m beams from xi to xj (m, 2)."""
-    d = xj - xi
-    L = np.hypot(d[:, 0], d[:, 1])
-    c, s = d[:, 0] / L, d[:, 1] / L
-    A, I = w * depth, depth * w ** 3 / 12.0
-    Kl = np.stack([local_stiffness(*p) for p in zip(E, G, A, I, L)])
-    T = np.zeros((len(L), 6, 6))
-    for o in (0, 3):
-        T[:, o, o] = T[:, o + 1, o + 1] = c
-        T[:, o, o + 1] = s
-        T[:, o + 1, o] = -s
-        T[:, o + 2, o + 2] = 1.0
-    return np.einsum("mji,mjk,mkl->mil", T, Kl, T)
+from beamref.frame import _global_stiffness_many  # noqa: E402  (the independent element, vectorised)
 
 
 def beams(data, meta):
@@ -67,7 +51,7 @@ def stiffness(data, meta):
     """Global sparse stiffness (3n x 3n, DOFs x, y, theta per atom row)."""
     pos = data["atoms"][:, 5:7]
     i, j, E, G, w, depth = beams(data, meta)
-    Ke = element_matrices(E, G, w, depth, pos[i], pos[j])
+    Ke = _global_stiffness_many(E, G, w, depth, pos[j] - pos[i])
     dof = np.concatenate([3 * i[:, None] + np.arange(3), 3 * j[:, None] + np.arange(3)], axis=1)
     rows = np.repeat(dof, 6, axis=1).ravel()
     cols = np.tile(dof, (1, 6)).ravel()

@@ -14,34 +14,20 @@ specimen with the examples' own deck.
   constant protocol (ramp from rest) to 1 % (measured: 0.04 %, 0.01 %).
 """
 import re
-import subprocess
 import sys
 
 import numpy as np
-import pytest
-
-from conftest import LMP, REPO
+from conftest import REPO
+from test_pull_protocol import root, run as deck_run  # noqa: F401  (the deck runner, its fixture)
 
 sys.path.insert(0, str(REPO / "tools"))
 from woodspec.lammps_io import read_dump  # noqa: E402
 
-TOOL_ARGS = "--length 0.6 --width 0.3 --notch-depth 0.075 --notch-width 0.03"
 HOOK = "write_dump all custom out/preload.dump id type fx fy tqz modify sort id\n"
 
 
 def run(root, name, **var):
-    d = root / name
-    d.mkdir()
-    args = dict(preset="rt", spec="small", tool_args=f'"{TOOL_ARGS}"', nsteps_max=60000, chunk=250,
-                dump_every=10 ** 8, final="no", vel=0.1, dt=0.0008)
-    args.update(var)
-    if args.get("hook_run") == "hookforces":
-        (d / "hookforces.lmp").write_text(HOOK)
-    cmd = [LMP, "-in", "../common/tension.lmp", "-log", "log.lammps"]
-    for k, v in args.items():
-        cmd += ["-var", k, str(v)]
-    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=900, stdin=subprocess.DEVNULL)
-    log = (d / "log.lammps").read_text() if (d / "log.lammps").exists() else ""
+    p, log, d = deck_run(root, name, files={"hookforces.lmp": HOOK}, **var)
     assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
     return p.stdout + log, d
 
@@ -50,16 +36,8 @@ def curve(d):
     return np.genfromtxt(d / "out" / "small_load_displacement.csv", delimiter=",", names=True)
 
 
-@pytest.fixture(scope="module")
-def root(tmp_path_factory):
-    r = tmp_path_factory.mktemp("elastic")
-    (r / "common").symlink_to(REPO / "examples" / "common")
-    (r.parent / "tools").exists() or (r.parent / "tools").symlink_to(REPO / "tools")
-    return r
-
-
 def test_linear_solve_leaves_no_load_on_the_free_nodes(root):
-    log, d = run(root, "linear", protocol="elastic", es_target=0.01, nsteps_max=250, hook_run="hookforces")
+    log, d = run(root, "elastic_linear", protocol="elastic", es_target=0.01, nsteps_max=250, hook_run="hookforces")
     k = float(re.search(r"unit pull solved for \d+ atoms, stiffness (\S+) nN/um", log).group(1))
     m = re.findall(r"^WOODBEAM: elastic start: pre-load (\S+) um, criticality (\S+) .* load (\S+) nN$", log, re.M)
     s, c, load = map(float, m[-1])
@@ -87,7 +65,7 @@ def test_deck_preloads_to_the_target_and_pulls_to_failure(root):
     np.testing.assert_allclose(ld["disp_um"][0], s, rtol=2e-5)      # (printed to 5 digits)
     # the displacement counts the pre-load
     assert ld["ruptures"][0] + ld["peels"][0] == 0 and ld["ruptures"][-1] > 0
-    ref = curve(run(root, "constant", protocol="constant")[1])
+    ref = curve(run(root, "elastic_constant_ref", protocol="constant")[1])
     i, j = np.argmax(ld["load_nN"]), np.argmax(ref["load_nN"])
     np.testing.assert_allclose(ld["load_nN"][i], ref["load_nN"][j], rtol=0.01)
     np.testing.assert_allclose(ld["disp_um"][i], ref["disp_um"][j], rtol=0.01)

@@ -20,9 +20,12 @@ TOOL_ARGS = "--length 0.6 --width 0.3 --notch-depth 0.075 --notch-width 0.03"
 CHUNK, DT, VEL = 250, 0.0008, 0.1
 
 
-def run(root, name, **var):
+def run(root, name, files=None, **var):
+    """The deck in root/name with these -var settings; ``files``: {name: text} written there first."""
     d = root / name
     d.mkdir()
+    for f, text in (files or {}).items():
+        (d / f).write_text(text)
     args = dict(preset="rt", spec="small", tool_args=f'"{TOOL_ARGS}"', nsteps_max=60000, chunk=CHUNK,
                 dump_every=10 ** 8, final="no", vel=VEL, dt=DT)
     args.update(var)
