@@ -59,9 +59,12 @@ def stiffness(data, meta):
     return sp.csr_matrix((Ke.ravel(), (rows, cols)), shape=(n, n))
 
 
-def unit_pull(data, meta):
-    """Per atom row (ux, uy, theta) for a unit pull of the right loading point, and the
-    pull force (the reaction on the right loading point, x) per unit displacement."""
+def unit_pull(data, meta, damp=(0.0, 0.0)):
+    """Per atom row (ux, uy, theta) for a unit pull of the right loading point; the
+    offset of a steady pull at unit velocity under fix gear's drag on the lattice nodes
+    (atom type 1; force -damp[0] v, torque -damp[1] omega, with v, omega = the unit field:
+    the static response to that load with the supports held); and the pull force (the
+    reaction on the right loading point, x) per unit displacement and per unit velocity."""
     K = stiffness(data, meta)
     at = data["atoms"]
     lp = meta["loading_points"]
@@ -75,16 +78,19 @@ def unit_pull(data, meta):
     deg = np.asarray(abs(K).sum(axis=1)).ravel()
     if np.any(deg[free] == 0.0):
         raise ValueError("atoms without beams: the stiffness is singular")
-    Kff = K[free][:, free].tocsc()
-    u[free] = spla.spsolve(Kff, -K[free] @ u)
-    return u.reshape(-1, 3), float((K @ u)[3 * right])
+    lu = spla.splu(K[free][:, free].tocsc())
+    u[free] = lu.solve(-K[free] @ u)
+    drag = -(u.reshape(-1, 3) * np.array([damp[0], damp[0], damp[1]])) * (at[:, 2] == 1)[:, None]
+    d = np.zeros(n)
+    d[free] = lu.solve(drag.ravel()[free])
+    return u.reshape(-1, 3), d.reshape(-1, 3), float((K @ u)[3 * right]), float((K @ d)[3 * right])
 
 
-def write_atomfiles(stem, ids, u):
+def write_atomfiles(stem, ids, u, what="per unit pull displacement", names=("ux", "uy", "th")):
     """Three LAMMPS atomfiles (variable atomfile) STEM_ux.atom, _uy, _th (radians)."""
-    for k, name in enumerate(("ux", "uy", "th")):
+    for k, name in enumerate(names):
         with open(f"{stem}_{name}.atom", "w") as fh:
-            fh.write(f"# woodspec elastic_start: {name} per unit pull displacement\n{len(ids)}\n")
+            fh.write(f"# woodspec elastic_start: {name} {what}\n{len(ids)}\n")
             np.savetxt(fh, np.column_stack([ids, u[:, k]]), fmt="%d %.12e")
 
 
@@ -93,14 +99,20 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("data", help="the specimen's LAMMPS data file")
     ap.add_argument("--json", default=None, help="JSON sidecar (default: data file with .json)")
-    ap.add_argument("-o", "--out", required=True, help="stem of the atomfiles (_ux/_uy/_th.atom)")
+    ap.add_argument("-o", "--out", required=True,
+                    help="stem of the atomfiles: _ux/_uy/_th.atom (unit pull), _dx/_dy/_dth.atom (drag offset)")
+    ap.add_argument("--damp", type=float, nargs=2, default=(0.0, 0.0), metavar=("GAMMA", "GAMMA_ROT"),
+                    help="fix gear damp of the lattice nodes (translation, rotation)")
     a = ap.parse_args(argv)
     data = read_data(a.data)
     with open(a.json or os.path.splitext(a.data)[0] + ".json") as fh:
         meta = json.load(fh)
-    u, k = unit_pull(data, meta)
-    write_atomfiles(a.out, data["atoms"][:, 0].astype(np.int64), u)
-    print(f"WOODBEAM: elastic start: unit pull solved for {len(u)} atoms, stiffness {k:.6g} nN/um")
+    u, d, k, kd = unit_pull(data, meta, a.damp)
+    ids = data["atoms"][:, 0].astype(np.int64)
+    write_atomfiles(a.out, ids, u)
+    write_atomfiles(a.out, ids, d, "drag offset per unit pull velocity", ("dx", "dy", "dth"))
+    print(f"WOODBEAM: elastic start: unit pull solved for {len(u)} atoms, stiffness {k:.6g} nN/um, "
+          f"drag offset of the pull load {kd:.6g} nN per um/us")
     return 0
 
 
