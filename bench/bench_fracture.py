@@ -67,6 +67,8 @@ VARIANTS = {
                                         dt=0.0008, crit_slow=0.85),
     "adapt_f4_r9_v0.05_dt0.0016": dict(protocol="adaptive", fast=4.0, t_ramp=9.0, t_brake=9.0, vel=0.05,
                                        dt=0.0016, crit_slow=0.8),
+    # the deck default with a 3 % shorter ramp: how much a trivial change moves the fracture
+    "const_v0.1_dt0.0008_ramp29": dict(protocol="constant", vel=0.1, dt=0.0008, t_ramp=29.0),
     # static elastic pre-load to a criticality es_target, then vel (examples/common/elastic_start.lmp)
     "elastic_c0.7_v0.1_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.1, dt=0.0008),
     "elastic_c0.7_nodrag_v0.1_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="no", vel=0.1, dt=0.0008),
