@@ -20,9 +20,12 @@ TOOL_ARGS = "--length 0.6 --width 0.3 --notch-depth 0.075 --notch-width 0.03"
 CHUNK, DT, VEL = 250, 0.0008, 0.1
 
 
-def run(root, name, **var):
+def run(root, name, files=None, **var):
+    """The deck in root/name with these -var settings; ``files``: {name: text} written there first."""
     d = root / name
     d.mkdir()
+    for f, text in (files or {}).items():
+        (d / f).write_text(text)
     args = dict(preset="rt", spec="small", tool_args=f'"{TOOL_ARGS}"', nsteps_max=60000, chunk=CHUNK,
                 dump_every=10 ** 8, final="no", vel=VEL, dt=DT)
     args.update(var)
@@ -79,4 +82,4 @@ def test_adaptive_brakes_smoothly_before_the_first_break(root):
 def test_unknown_protocol_is_an_error(root):
     p, log, _ = run(root, "bad", protocol="fastest", nsteps_max=CHUNK)
     assert p.returncode != 0
-    assert "ERROR: -var protocol must be adaptive or constant, not fastest" in p.stdout + log
+    assert "ERROR: -var protocol must be adaptive, constant or elastic, not fastest" in p.stdout + log
