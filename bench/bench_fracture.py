@@ -73,6 +73,9 @@ VARIANTS = {
     "elastic_c0.7_v0.1_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.1, dt=0.0008),
     "elastic_c0.7_nodrag_v0.1_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="no", vel=0.1, dt=0.0008),
     "elastic_c0.5_nodrag_v0.1_dt0.0008": dict(protocol="elastic", es_target=0.5, es_drag="no", vel=0.1, dt=0.0008),
+    # the elastic start with a slower damage phase (the rate of the damage phase sets the error)
+    "elastic_c0.7_v0.05_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.05, dt=0.0008),
+    "elastic_c0.7_v0.025_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.025, dt=0.0008),
 }
 # the variant that is the decks' default at this size (marked in the plot)
 DECK_DEFAULT = {"default": "const_v0.1_dt0.0008", "large": None}
