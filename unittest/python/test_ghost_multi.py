@@ -27,7 +27,8 @@ def _setup(tmp):
     ex = copy_examples(tmp, ["rt_tension"])
     d = ex / "rt_tension"
     (d / "in.small").write_text(
-        f'variable spec index rt_small\nvariable grips index bonds\nvariable tool_args index "{SMALL}"\n'
+        f'variable spec index rt_small\nvariable grips index bonds\nvariable protocol index constant\n'
+        f'variable tool_args index "{SMALL}"\n'
         f"variable dump_every index 100000\nvariable nsteps_max index {STEPS}\n"
         "include in.rt_tension\n"
         "write_dump all custom out/final_${ghost}.dump id x y vx vy omegaz "

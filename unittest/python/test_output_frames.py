@@ -32,8 +32,9 @@ FAMILIES = ("nodes", "beams", "cracks")
 def _run(tmp, name, extra=(), np_=1):
     (tmp / name).mkdir()
     d = copy_examples(tmp / name, ["rt_tension"]) / "rt_tension"
-    (d / "in.small").write_text(f'variable spec index rt_small\nvariable tool_args index "{SMALL}"\n'
-                                "include in.rt_tension\n")
+    # the ramped constant pull (the rule below is recomputed from its CSV from step 0)
+    (d / "in.small").write_text(f'variable spec index rt_small\nvariable protocol index constant\n'
+                                f'variable tool_args index "{SMALL}"\ninclude in.rt_tension\n')
     cmd = ([MPIRUN, "--oversubscribe", "-np", str(np_)] if np_ > 1 else []) + [LMP, "-in", "in.small", *extra]
     p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=900, env={**os.environ, **MPI_ENV},
                        stdin=subprocess.DEVNULL)
