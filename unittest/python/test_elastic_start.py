@@ -20,7 +20,8 @@ import re
 import sys
 
 import numpy as np
-from conftest import REPO
+import pytest
+from conftest import MPIRUN, REPO
 from test_pull_protocol import root, run as deck_run  # noqa: F401  (the deck runner, its fixture)
 
 sys.path.insert(0, str(REPO / "tools"))
@@ -29,8 +30,8 @@ from woodspec.lammps_io import read_dump  # noqa: E402
 HOOK = "write_dump all custom out/preload.dump id type fx fy tqz modify sort id\n"
 
 
-def run(root, name, **var):
-    p, log, d = deck_run(root, name, files={"hookforces.lmp": HOOK}, **var)
+def run(root, name, np_=1, **var):
+    p, log, d = deck_run(root, name, files={"hookforces.lmp": HOOK}, np_=np_, **var)
     assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
     return p.stdout + log, d
 
@@ -101,3 +102,16 @@ def test_deck_preloads_to_the_target_and_pulls_to_failure(root):
     np.testing.assert_allclose(ld["disp_um"][i], ref["disp_um"][j], rtol=0.02)
     assert len(ld) < 0.3 * len(ref)                        # the elastic ramp skipped
 
+
+
+@pytest.mark.skipif(MPIRUN is None, reason="no mpirun")
+def test_elastic_start_is_decomposition_independent(root):
+    """The elastic start on 2 ranks (solve on rank 0, atomfiles read by all, run 0 search):
+    the same pre-load, curve and broken walls as on 1 rank, to round-off (1e-8 of the peak)."""
+    runs = [run(root, f"elastic_np{n}", np_=n, protocol="elastic") for n in (1, 2)]
+    pre = [re.search(r"^WOODBEAM: elastic start: pre-loaded to (\S+) um", log, re.M).group(1) for log, _ in runs]
+    assert pre[0] == pre[1]
+    a, b = (curve(d) for _, d in runs)
+    assert len(a) == len(b)
+    np.testing.assert_allclose(b["load_nN"], a["load_nN"], rtol=0, atol=1e-8 * a["load_nN"].max())
+    assert (a["ruptures"] == b["ruptures"]).all() and (a["peels"] == b["peels"]).all()

@@ -8,20 +8,22 @@ cosine's steepest slope allows), to vel, before the first wall breaks (the criti
 said so in time), and stays at vel; an unknown protocol is an ERROR.
 """
 import math
+import os
 import re
 import subprocess
 
 import numpy as np
 import pytest
 
-from conftest import LMP, REPO
+from conftest import LMP, MPI_ENV, MPIRUN, REPO
 
 TOOL_ARGS = "--length 0.6 --width 0.3 --notch-depth 0.075 --notch-width 0.03"
 CHUNK, DT, VEL = 250, 0.0008, 0.1
 
 
-def run(root, name, files=None, **var):
-    """The deck in root/name with these -var settings; ``files``: {name: text} written there first."""
+def run(root, name, files=None, np_=1, **var):
+    """The deck in root/name with these -var settings on np_ MPI ranks; ``files``: {name: text}
+    written there first."""
     d = root / name
     d.mkdir()
     for f, text in (files or {}).items():
@@ -29,10 +31,12 @@ def run(root, name, files=None, **var):
     args = dict(preset="rt", spec="small", tool_args=f'"{TOOL_ARGS}"', nsteps_max=60000, chunk=CHUNK,
                 dump_every=10 ** 8, final="no", vel=VEL, dt=DT)
     args.update(var)
-    cmd = [LMP, "-in", "../common/tension.lmp", "-log", "log.lammps"]
+    cmd = ([MPIRUN, "--oversubscribe", "-np", str(np_)] if np_ > 1 else []) + [LMP, "-in", "../common/tension.lmp",
+                                                                               "-log", "log.lammps"]
     for k, v in args.items():
         cmd += ["-var", k, str(v)]
-    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=900, stdin=subprocess.DEVNULL)
+    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=900, stdin=subprocess.DEVNULL,
+                       env={**os.environ, **MPI_ENV})
     log = (d / "log.lammps").read_text() if (d / "log.lammps").exists() else ""
     return p, log, d
 
