@@ -17,6 +17,7 @@
 #include "woodbeam_compat.h"
 
 #include "beam_output.h"
+#include "beam_reference_image.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -39,6 +40,7 @@ BondTimoshenko::BondTimoshenko(LAMMPS *_lmp) :
   single_extra = NBEAM_OUTPUT;
   svector = new double[single_extra];
   comm_reverse = 2;    // Gershgorin rows of ghost atoms in omega_max_sq()
+  comm_forward = 2;    // unwrapped coordinates of ghost atoms in store_data()
   // reserve the history fix's place at the front of the fix list, as BPM does,
   // so that it packs bond data before other fixes migrate atoms
   id_fix_dummy = utils::strdup("WOODBEAM_TIMOSHENKO_DUMMY");
@@ -93,12 +95,33 @@ void BondTimoshenko::check_atom_style()
                "rmass and radius)");
 }
 
+/* ----------------------------------------------------------------------
+   bond_style timoshenko [reference image|minimum_image]
+------------------------------------------------------------------------- */
+
 void BondTimoshenko::settings(int narg, char **arg)
 {
-  if (narg > 0) error->all(FLERR, "Illegal bond_style timoshenko command: unknown argument {}", arg[0]);
+  ref_mode = REF_IMAGE;
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (strcmp(arg[iarg], "reference") != 0)
+      error->all(FLERR, "Illegal bond_style timoshenko command: unknown argument {}", arg[iarg]);
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "bond_style timoshenko reference", error);
+    if (strcmp(arg[iarg + 1], "image") == 0)
+      ref_mode = REF_IMAGE;
+    else if (strcmp(arg[iarg + 1], "minimum_image") == 0)
+      ref_mode = REF_MINIMUM_IMAGE;
+    else
+      error->all(FLERR, "Bond style timoshenko: reference must be image or minimum_image, got {}",
+                 arg[iarg + 1]);
+  }
   check_atom_style();
-  // the history fix needs bonds to exist; with bond_style before read_data it is
-  // created in init_style()
+  create_history();
+}
+
+// the history fix needs bonds to exist; with bond_style before read_data it is
+// created in init_style()
+void BondTimoshenko::create_history()
+{
   if (!fix_bond_history && atom->bond_per_atom > 0) {
     id_fix_history = utils::strdup(HISTORY_ID);
     auto fix = modify->replace_fix(id_fix_dummy,
@@ -159,7 +182,7 @@ void BondTimoshenko::init_style()
   if (comm->ghost_velocity == 0)
     error->all(FLERR,
                "Bond style timoshenko needs the rotation of ghost atoms: use 'comm_modify vel yes'");
-  if (!fix_bond_history) settings(0, nullptr);
+  if (!fix_bond_history) create_history();
   if (!fix_bond_history) error->all(FLERR, "Bond style timoshenko: the system has no bonds");
   fix_bond_history->setflag = setflag;
   batch_stamp = -1;    // coefficients may have changed; Neighbor::init() resets ncalls
@@ -191,11 +214,24 @@ void BondTimoshenko::select_isa()
    reference geometry of every bond from the current (stress-free) state
 ------------------------------------------------------------------------- */
 
+namespace {
+// the beam of lowest atom IDs whose unwrapped vector the minimum image cannot take
+struct ImageConflict {
+  tagint a = MAXTAGINT, b = MAXTAGINT;
+  double len = 0.0, min_len = 0.0;
+  int dim = -1;
+};
+}    // namespace
+
 void BondTimoshenko::store_data()
 {
   double **x = atom->x;
   double **quat = atom->quat;
   tagint *tag = atom->tag;
+  const int periodic[2] = {domain->xperiodic, domain->yperiodic};
+  const bool check = ref_mode == REF_IMAGE && (periodic[0] || periodic[1]);
+  if (check) unwrapped_coords();
+  ImageConflict first;
   for (int i = 0; i < atom->nlocal; i++) {
     for (int m = 0; m < atom->num_bond[i]; m++) {
       if (atom->bond_type[i][m] <= 0) continue;
@@ -207,6 +243,19 @@ void BondTimoshenko::store_data()
       const int b = (a == i) ? j : i;
       double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1], dz = 0.0;
       WoodbeamCompat::minimum_image(domain, FLERR, dx, dy, dz);
+      if (check && (tag[a] < first.a || (tag[a] == first.a && tag[b] < first.b))) {
+        double du[2] = {xu[2 * b] - xu[2 * a], xu[2 * b + 1] - xu[2 * a + 1]};
+        double s[2] = {du[0], du[1]}, prd[2] = {domain->xprd, domain->yprd};
+        if (domain->triclinic) {    // box fractions
+          const double *hi = domain->h_inv;
+          s[0] = hi[0] * du[0] + hi[5] * du[1];
+          s[1] = hi[1] * du[1];
+          prd[0] = prd[1] = 1.0;
+        }
+        const int d = reference_image_conflict(s, prd, periodic);
+        if (d >= 0)
+          first = ImageConflict{tag[a], tag[b], std::hypot(du[0], du[1]), std::hypot(dx, dy), d};
+      }
       double ca, sa, cb, sb;
       quat_to_cs(quat[a], ca, sa);
       quat_to_cs(quat[b], cb, sb);
@@ -218,7 +267,53 @@ void BondTimoshenko::store_data()
       for (int k = 0; k < NHISTORY; k++) fix_bond_history->update_atom_value(i, m, k, h[k]);
     }
   }
+  if (check) {
+    std::vector<double>().swap(xu);
+    report_image_conflict(first.a, first.b, first.len, first.min_len, first.dim);
+  }
   fix_bond_history->post_neighbor();
+}
+
+// the data file's unwrapped coordinates (x + image flags x box) of all atoms: ghosts
+// get their owner's (forward_comm without the periodic shift), so every rank of a beam
+// sees the same vector whatever the decomposition
+void BondTimoshenko::unwrapped_coords()
+{
+  const int nlocal = atom->nlocal;
+  xu.assign(2 * (size_t) (nlocal + atom->nghost), 0.0);
+  double **x = atom->x;
+  imageint *image = atom->image;
+  for (int i = 0; i < nlocal; i++) {
+    double y[3];
+    domain->unmap(x[i], image[i], y);
+    xu[2 * i] = y[0];
+    xu[2 * i + 1] = y[1];
+  }
+  comm->forward_comm(this);
+}
+
+// stop on all ranks if a rank found a beam whose reference the minimum image cannot
+// take; the message names the beam of the lowest atom IDs
+void BondTimoshenko::report_image_conflict(tagint a, tagint b, double len, double min_len, int dim)
+{
+  tagint amin, bmin;
+  MPI_Allreduce(&a, &amin, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (amin == MAXTAGINT) return;
+  const tagint bmine = (a == amin) ? b : MAXTAGINT;
+  MPI_Allreduce(&bmine, &bmin, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  const bool mine = (a == amin && b == bmin);
+  // with newton_bond off two ranks may hold the beam: the larger value of either
+  const double v[3] = {mine ? len : -1.0, mine ? min_len : -1.0, mine ? (double) dim : -1.0};
+  double all[3];
+  MPI_Allreduce(v, all, 3, MPI_DOUBLE, MPI_MAX, world);
+  const int d = static_cast<int>(all[2]);
+  error->all(FLERR,
+             "Bond style timoshenko: beam between atoms {} and {} is {:.8g} long in the data file "
+             "(coordinates and image flags), more than half the periodic box length {:.8g} in {}: "
+             "its reference cannot be taken by the minimum image (it would be {:.8g} long); give "
+             "the atoms image flags that make the beam short, or use 'bond_style timoshenko "
+             "reference minimum_image' for a periodic network whose walls wrap around the box",
+             amin, bmin, all[0], d == 0 ? domain->xprd : domain->yprd, d == 0 ? "x" : "y", all[1]);
 }
 
 BeamReference BondTimoshenko::decode_reference(const double *h)
@@ -528,6 +623,27 @@ void BondTimoshenko::unpack_reverse_comm(int n, int *list, double *buf)
   }
 }
 
+// unwrapped coordinates: the owner's values, not shifted by the periodic image (pbc)
+int BondTimoshenko::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    buf[m++] = xu[2 * j];
+    buf[m++] = xu[2 * j + 1];
+  }
+  return m;
+}
+
+void BondTimoshenko::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    xu[2 * i] = buf[m++];
+    xu[2 * i + 1] = buf[m++];
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 void BondTimoshenko::write_restart(FILE *fp)
@@ -536,6 +652,7 @@ void BondTimoshenko::write_restart(FILE *fp)
   fwrite(&G[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&w[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&depth[1], sizeof(double), atom->nbondtypes, fp);
+  write_restart_settings(fp);
 }
 
 void BondTimoshenko::read_restart(FILE *fp)
@@ -556,6 +673,28 @@ void BondTimoshenko::read_restart(FILE *fp)
     set_section(i);
     setflag[i] = 1;
   }
+  read_restart_settings(fp);
+}
+
+// the keyword reference, tagged so that a restart file without it is recognised
+static constexpr int SETTINGS_TAG = 0x57420000;
+
+void BondTimoshenko::write_restart_settings(FILE *fp)
+{
+  const int v = SETTINGS_TAG + ref_mode;
+  fwrite(&v, sizeof(int), 1, fp);
+}
+
+void BondTimoshenko::read_restart_settings(FILE *fp)
+{
+  int v = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &v, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&v, 1, MPI_INT, 0, world);
+  if (v != SETTINGS_TAG + REF_IMAGE && v != SETTINGS_TAG + REF_MINIMUM_IMAGE)
+    error->all(FLERR,
+               "Bond style timoshenko: the restart file has no 'reference' setting (a restart file "
+               "of an older WOODBEAM version): not supported, start again from the data file");
+  ref_mode = v - SETTINGS_TAG;
 }
 
 void BondTimoshenko::write_data(FILE *fp)

@@ -36,6 +36,8 @@ class BondTimoshenko : public Bond {
   double equilibrium_distance(int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
   void write_data(FILE *) override;
   double single(int, double, int, int, double &) override;
   void *extract(const char *, int &) override;
@@ -54,6 +56,8 @@ class BondTimoshenko : public Bond {
   double omega_max_sq(double inertia_factor);
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
 
  protected:
   double *E, *G, *w, *depth;
@@ -65,6 +69,12 @@ class BondTimoshenko : public Bond {
   WoodBeam::BeamBatchOut bout;     // per-beam loads of the current step
   bigint batch_stamp;              // neighbor->ncalls of the batch's bondlist
   std::vector<double> gersh_rows;    // omega_max_sq(): 2 row sums per atom (incl. ghosts)
+  // reference of a beam across a periodic boundary (keyword reference): IMAGE: the data
+  // file's unwrapped vector, an ERROR where the minimum image differs; MINIMUM_IMAGE: the
+  // minimum image (periodic networks whose walls wrap around the box)
+  enum { REF_IMAGE, REF_MINIMUM_IMAGE };
+  int ref_mode = REF_IMAGE;
+  std::vector<double> xu;    // store_data(): unwrapped x, y per atom (incl. ghosts)
   int isa_logged = 0;                        // 1: the loop's level is in the log
   int check_pending;                         // 1: the next compute() checks breaking
   WoodBeam::BreakCheckRequest check_request;
@@ -74,7 +84,10 @@ class BondTimoshenko : public Bond {
   void allocate();
   void select_isa();
   void set_section(int type);    // section[type] from E, G, w, depth
+  void create_history();
   void store_data();
+  void unwrapped_coords();
+  void report_image_conflict(tagint a, tagint b, double len, double min_len, int dim);
   void build_batch();
   void collect_candidates();
   static constexpr int CHUNK = 256;    // beams per call of the SIMD loop

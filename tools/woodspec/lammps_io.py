@@ -28,7 +28,7 @@ def _rows(fmt, *cols):
 
 def write_data(fh, title, box, pos, diameter, density, bonds=None, bond_type=None, atom_type=None,
                atom_types=1, bond_types=None, coeffs=None, coeff_style="timoshenko", tilt=None,
-               fmt="%.17g", coeff_fmt="%.10g", chunk=500000, molecule=None):
+               fmt="%.17g", coeff_fmt="%.10g", chunk=500000, molecule=None, image=None):
     """Write an ``atom_style bpm/sphere`` data file (2d: z = 0, box z = [-0.5, 0.5]) to the
     text stream ``fh``.
 
@@ -36,7 +36,10 @@ def write_data(fh, title, box, pos, diameter, density, bonds=None, bond_type=Non
     (IDs are written 1-based, in this order); ``diameter``, ``density``, ``atom_type``
     (default 1), ``bond_type`` (default 1) and ``molecule`` (default 1) are scalars or per-row arrays; ``coeffs``
     (k, c) the optional Bond Coeffs rows of type 1..k; ``tilt``: the xy tilt factor of a
-    triclinic box. Floats of the atoms and the box use ``fmt``, coefficients ``coeff_fmt``."""
+    triclinic box; ``image`` (n, 2) the optional image flags ix iy of the atoms (the data file's
+    unwrapped coordinates x + image x box length are the beams' intended vectors, see
+    bond_style timoshenko reference). Floats of the atoms and the box use ``fmt``, coefficients
+    ``coeff_fmt``."""
     pos = np.asarray(pos, float)
     n = len(pos)
     bonds = np.zeros((0, 2), np.int64) if bonds is None else np.asarray(bonds, np.int64)
@@ -58,8 +61,14 @@ def write_data(fh, title, box, pos, diameter, density, bonds=None, bond_type=Non
     dia = np.broadcast_to(np.asarray(diameter, float), (n,))
     rho = np.broadcast_to(np.asarray(density, float), (n,))
     mol = np.broadcast_to(np.asarray(1 if molecule is None else molecule, np.int64), (n,))
-    rows = _rows(f"%d %d %d {fmt} {fmt} {fmt} {fmt} 0", range(1, n + 1), mol.tolist(), at.tolist(),
-                 dia.tolist(), rho.tolist(), pos[:, 0].tolist(), pos[:, 1].tolist())
+    cols = [range(1, n + 1), mol.tolist(), at.tolist(), dia.tolist(), rho.tolist(), pos[:, 0].tolist(),
+            pos[:, 1].tolist()]
+    row = f"%d %d %d {fmt} {fmt} {fmt} {fmt} 0"
+    if image is not None:
+        img = np.broadcast_to(np.asarray(image, np.int64), (n, 2))
+        cols += [img[:, 0].tolist(), img[:, 1].tolist()]
+        row += " %d %d 0"
+    rows = _rows(row, *cols)
     fh.write("\n".join(rows))
     del rows
     fh.write("\n")

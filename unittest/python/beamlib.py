@@ -52,13 +52,14 @@ def chain(n, L, angle_deg=0.0, origin=(0.0, 0.0)):
 
 
 def write_data(path, pos, bonds, box, diameter=1.0, density=1.0, bond_types=None,
-               tilt=None, nbondtypes=None, comment="WOODBEAM test lattice"):
+               tilt=None, nbondtypes=None, comment="WOODBEAM test lattice", image=None):
     """Write an ``atom_style bpm/sphere`` data file (woodspec.lammps_io.write_data, all
     digits). ``pos`` (n,2), ``bonds`` (m,2) 0-based; ``diameter`` and ``density`` scalars
-    or per-atom arrays; ``tilt``: the xy tilt factor of a triclinic box."""
+    or per-atom arrays; ``tilt``: the xy tilt factor of a triclinic box; ``image`` (n,2)
+    image flags."""
     with open(path, "w") as fh:
         write_lammps_data(fh, f"# {comment}", box, pos, diameter, density, bonds=bonds, bond_type=bond_types,
-                          bond_types=nbondtypes, tilt=tilt)
+                          bond_types=nbondtypes, tilt=tilt, image=image)
 
 
 def header(data, coeffs="1 1000.0 0.2 1.0", boundary="f f p", newton="on", extra=""):
