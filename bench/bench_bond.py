@@ -76,19 +76,21 @@ def time_step(mass):
     return 0.1 / wmax
 
 
+# the periodic honeycomb's walls wrap around the box: references by the minimum image
+TIMOSHENKO = f"bond_style timoshenko reference minimum_image\nbond_coeff * {E} {W} {DEPTH}"
 STYLE = {
     "timoshenko": dict(newton="on", comm="comm_modify vel yes", special="",
-                       bond=f"bond_style timoshenko\nbond_coeff * {E} {W} {DEPTH}",
+                       bond=TIMOSHENKO,
                        fix="fix integ all nve/bpm/sphere disc"),
     "timoshenko_off": dict(newton="off", comm="comm_modify vel yes", special="",
-                           bond=f"bond_style timoshenko\nbond_coeff * {E} {W} {DEPTH}",
+                           bond=TIMOSHENKO,
                            fix="fix integ all nve/bpm/sphere disc"),
     "bpm": dict(newton="off", comm="comm_modify vel yes", special="special_bonds lj 0 1 1 coul 1 1 1",
                 bond=None, fix="fix integ all nve/bpm/sphere disc"),
     "harmonic": dict(newton="on", comm="", special="",
                      bond=None, fix="fix integ all nve"),
     "scene": dict(newton="on", comm="comm_modify vel yes", special="",
-                  bond=f"bond_style timoshenko\nbond_coeff * {E} {W} {DEPTH}",
+                  bond=TIMOSHENKO,
                   fix="fix integ all gear disc damp 10.0 10.0 enforce2d\n"
                       "fix brk all beam/break weibull 6 1.0 4711 p2 2.0 nevery 1"),
 }

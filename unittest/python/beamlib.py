@@ -36,8 +36,9 @@ def honeycomb(nx, ny, l, h=None, theta_deg=30.0, periodic=False):
         box = (0.0, nx * lat.a1, 0.0, ny * lat.a2)
     else:
         box = (pos[:, 0].min() - l, pos[:, 0].max() + l, pos[:, 1].min() - l, pos[:, 1].max() + l)
+    # periodic: the walls wrap around the box (no image flags make them all short)
     return dict(pos=pos, bonds=bonds, kind=kind.astype(int), box=box, a=(lat.a1, lat.a2), l=l, h=h,
-                theta=lat.theta)
+                theta=lat.theta, reference="minimum_image" if periodic else None)
 
 
 def chain(n, L, angle_deg=0.0, origin=(0.0, 0.0)):
@@ -62,18 +63,24 @@ def write_data(path, pos, bonds, box, diameter=1.0, density=1.0, bond_types=None
                           bond_types=nbondtypes, tilt=tilt, image=image)
 
 
-def header(data, coeffs="1 1000.0 0.2 1.0", boundary="f f p", newton="on", extra=""):
+def header(data, coeffs="1 1000.0 0.2 1.0", boundary="f f p", newton="on", extra="", reference=None):
     """Input lines up to the bond coefficients. ``coeffs``: one or a list of
-    ``bond_coeff`` argument strings."""
+    ``bond_coeff`` argument strings; ``reference``: the bond style's keyword (None: default)."""
     if isinstance(coeffs, str):
         coeffs = [coeffs]
     lines = ["units micro", "dimension 2", f"boundary {boundary}", "atom_style bpm/sphere",
              "atom_modify map array sort 0 0.0", f"newton on {newton}", "comm_modify vel yes",
-             f"read_data {data}", "bond_style timoshenko"]
+             f"read_data {data}", bond_style(reference)]
     lines += [f"bond_coeff {c}" for c in coeffs]
     lines += ["thermo_style custom step ebond pe press pxx pyy pxy", "thermo_modify norm no format float %.17g",
               extra]
     return "\n".join(lines) + "\n"
+
+
+def bond_style(reference=None):
+    """The bond_style line; ``reference`` image | minimum_image (a periodic lattice whose
+    walls wrap around the box: honeycomb(periodic=True)["reference"])."""
+    return "bond_style timoshenko" + (f" reference {reference}" if reference else "")
 
 
 def stiffness_constants(E, w, depth, L, G=None):
@@ -149,7 +156,8 @@ class Driver:
 
 def start(lammps_py, tmp_path, lat, coeffs, boundary="f f p", newton="on", diameter=None,
           density=1.0, extra="", tilt=None, bond_types=None):
-    """Write ``lat`` to a data file, create an instance, store the reference (run 0)."""
+    """Write ``lat`` to a data file, create an instance, store the reference (run 0).
+    ``lat`` may hold ``image`` (n,2) image flags and ``reference`` (bond_style keyword)."""
     data = tmp_path / "data.lat"
     box = lat.get("box")
     if box is None:
@@ -158,8 +166,9 @@ def start(lammps_py, tmp_path, lat, coeffs, boundary="f f p", newton="on", diame
         box = (p[:, 0].min() - m, p[:, 0].max() + m, p[:, 1].min() - m, p[:, 1].max() + m)
     dia = diameter if diameter is not None else 0.25 * lat.get("l", 1.0)
     write_data(data, lat["pos"], lat["bonds"], box, diameter=dia, density=density, tilt=tilt,
-               bond_types=bond_types)
+               bond_types=bond_types, image=lat.get("image"))
     L = lammps_py()
-    L.commands_string(header(data, coeffs, boundary=boundary, newton=newton, extra=extra))
+    L.commands_string(header(data, coeffs, boundary=boundary, newton=newton, extra=extra,
+                             reference=lat.get("reference")))
     L.command("run 0 post no")
     return Driver(L)

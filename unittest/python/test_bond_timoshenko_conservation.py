@@ -99,9 +99,10 @@ def test_beam_across_periodic_boundary(lammps_py, tmp_path, shift):
     d = np.array([8.0, 6.0])                    # beam vector, length 10
     inside = np.array([40.0, 40.0])
     cross = np.array([box - 3.0 if shift[0] else 20.0, box - 2.0 if shift[1] else 20.0])
-    pos = np.array([cross, cross + d, inside, inside + d])
-    pos = pos % box
-    lat = dict(pos=pos, bonds=np.array([[0, 1], [2, 3]]), box=(0.0, box, 0.0, box), l=L0)
+    unwrapped = np.array([cross, cross + d, inside, inside + d])
+    image = np.floor_divide(unwrapped, box).astype(int)    # the data file's beam is the short one
+    pos = unwrapped - image * box
+    lat = dict(pos=pos, bonds=np.array([[0, 1], [2, 3]]), box=(0.0, box, 0.0, box), l=L0, image=image)
     D = bl.start(lammps_py, tmp_path, lat, f"1 {E} {W} {DEPTH}", boundary="p p p")
     p0, t0 = D.positions(), D.thetas()
     du = np.array([[0.3, -0.2], [-0.4, 0.5]])

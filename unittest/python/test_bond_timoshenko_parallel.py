@@ -50,7 +50,7 @@ atom_modify map array
 newton on ${nb}
 comm_modify vel yes
 read_data data.lat
-bond_style timoshenko
+bond_style timoshenko reference minimum_image    # the periodic honeycomb wraps around the box
 bond_coeff 1 1000.0 2.0 1.0
 include ref.in
 thermo_style custom step ebond pxx pyy pxy
@@ -135,7 +135,7 @@ atom_style bpm/sphere
 newton on ${nb}
 comm_modify vel yes
 read_data data.chain
-bond_style timoshenko
+bond_style timoshenko reference minimum_image    # the periodic chain wraps around the box
 bond_coeff 1 1000.0 2.0 1.0
 fix 1 all gear
 timestep 1e-4

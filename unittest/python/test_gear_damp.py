@@ -103,7 +103,7 @@ boundary p p p
 atom_style bpm/sphere
 atom_modify map array sort 0 0.0
 special_bonds lj/coul 0.0 1.0 1.0
-bond_style timoshenko
+bond_style timoshenko reference minimum_image    # the periodic block's walls wrap around the box
 read_data {data}
 comm_modify vel yes cutoff 40
 group lattice type 1

@@ -582,7 +582,8 @@ def test_lammps_read_data(name, lmp):
         ws.write_data(spec, fh)
     c = spec.meta["counts"]
     timo = _lmp_has_timoshenko()
-    bond = "bond_style timoshenko\nread_data spec.data" if timo else \
+    ref = " reference minimum_image" if spec.periodic else ""    # walls wrap around the box
+    bond = f"bond_style timoshenko{ref}\nread_data spec.data" if timo else \
         "bond_style zero\nread_data spec.data nocoeff\nbond_coeff *"
     bnd = "p p p" if spec.periodic else "f f p"
     res = lmp(f"""units micro
@@ -660,7 +661,7 @@ boundary {"p p p" if spec.periodic else "f f p"}
 atom_style bpm/sphere
 atom_modify map array
 comm_modify vel yes cutoff {cut}
-bond_style timoshenko
+bond_style timoshenko{" reference minimum_image" if spec.periodic else ""}
 read_data spec.data
 thermo_style custom step atoms ebond
 thermo_modify format float %.10g

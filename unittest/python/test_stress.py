@@ -48,7 +48,7 @@ dimension 2
 boundary {boundary}
 atom_style bpm/sphere
 atom_modify map array
-bond_style timoshenko
+bond_style timoshenko{reference}
 read_data {data}
 comm_modify vel yes cutoff {ghost}
 """
@@ -63,7 +63,9 @@ variable et equal pe+c_ke+c_er
 
 
 def head(spec, boundary="p p p", ghost=60.0):
-    return HEAD.format(boundary=boundary, data=spec[0], ghost=ghost)
+    periodic = spec[1]["box"].get("periodic")    # a periodic block's walls wrap around the box
+    return HEAD.format(boundary=boundary, data=spec[0], ghost=ghost,
+                       reference=" reference minimum_image" if periodic else "")
 
 
 def thermo_col(res, col):
