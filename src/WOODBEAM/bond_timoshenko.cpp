@@ -228,8 +228,7 @@ void BondTimoshenko::store_data()
   double **x = atom->x;
   double **quat = atom->quat;
   tagint *tag = atom->tag;
-  const int periodic[2] = {domain->xperiodic, domain->yperiodic};
-  const bool check = ref_mode == REF_IMAGE && (periodic[0] || periodic[1]);
+  const bool check = ref_mode == REF_IMAGE && (domain->xperiodic || domain->yperiodic);
   if (check) unwrapped_coords();
   ImageConflict first;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -244,17 +243,9 @@ void BondTimoshenko::store_data()
       double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1], dz = 0.0;
       WoodbeamCompat::minimum_image(domain, FLERR, dx, dy, dz);
       if (check && (tag[a] < first.a || (tag[a] == first.a && tag[b] < first.b))) {
-        double du[2] = {xu[2 * b] - xu[2 * a], xu[2 * b + 1] - xu[2 * a + 1]};
-        double s[2] = {du[0], du[1]}, prd[2] = {domain->xprd, domain->yprd};
-        if (domain->triclinic) {    // box fractions
-          const double *hi = domain->h_inv;
-          s[0] = hi[0] * du[0] + hi[5] * du[1];
-          s[1] = hi[1] * du[1];
-          prd[0] = prd[1] = 1.0;
-        }
-        const int d = reference_image_conflict(s, prd, periodic);
-        if (d >= 0)
-          first = ImageConflict{tag[a], tag[b], std::hypot(du[0], du[1]), std::hypot(dx, dy), d};
+        double len;
+        const int d = image_conflict(a, b, len);
+        if (d >= 0) first = ImageConflict{tag[a], tag[b], len, std::hypot(dx, dy), d};
       }
       double ca, sa, cb, sb;
       quat_to_cs(quat[a], ca, sa);
@@ -290,6 +281,23 @@ void BondTimoshenko::unwrapped_coords()
     xu[2 * i + 1] = y[1];
   }
   comm->forward_comm(this);
+}
+
+// the dimension in which the unwrapped vector of beam a-b (local or ghost atoms) cannot be
+// taken by the minimum image, or -1 (beam_reference_image.h); len: its length
+int BondTimoshenko::image_conflict(int a, int b, double &len) const
+{
+  const double du[2] = {xu[2 * b] - xu[2 * a], xu[2 * b + 1] - xu[2 * a + 1]};
+  const int periodic[2] = {domain->xperiodic, domain->yperiodic};
+  double s[2] = {du[0], du[1]}, prd[2] = {domain->xprd, domain->yprd};
+  if (domain->triclinic) {    // box fractions
+    const double *hi = domain->h_inv;
+    s[0] = hi[0] * du[0] + hi[5] * du[1];
+    s[1] = hi[1] * du[1];
+    prd[0] = prd[1] = 1.0;
+  }
+  len = std::hypot(du[0], du[1]);
+  return reference_image_conflict(s, prd, periodic);
 }
 
 // stop on all ranks if a rank found a beam whose reference the minimum image cannot

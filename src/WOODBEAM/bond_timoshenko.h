@@ -87,6 +87,7 @@ class BondTimoshenko : public Bond {
   void create_history();
   void store_data();
   void unwrapped_coords();
+  int image_conflict(int a, int b, double &len) const;
   void report_image_conflict(tagint a, tagint b, double len, double min_len, int dim);
   void build_batch();
   void collect_candidates();

@@ -16,6 +16,7 @@ networks whose walls wrap around the box). Cases, 100 x 80 um periodic box:
   under the default, reference 30;
 * beams across the x, y and both boundaries with consistent image flags and a beam inside
   the box: no error, every reference equals the current length (strain 0), on 1 and 2 ranks;
+* the same in a triclinic box (xy tilt), where the test is made in box fractions;
 * a 70 um beam along a non-periodic x is not checked;
 * the keyword goes through a restart file written before the first run (the reference is
   taken after read_restart).
@@ -49,11 +50,11 @@ run 0 post no
 LONG = dict(pos=[[10.0, 20.0], [80.0, 20.0]], image=[[0, 0], [0, 0]])    # beam 1-2 70 long
 
 
-def deck(d, atoms, kw="", np_=1, newton="on", boundary="p p p", stretch=(-1.0, 0.0), read=None):
+def deck(d, atoms, kw="", np_=1, newton="on", boundary="p p p", stretch=(-1.0, 0.0), read=None, tilt=None):
     if read is None:
         pos = np.array(atoms["pos"], float)
         bonds = atoms.get("bonds", np.array([[0, 1]]))
-        bl.write_data(d / "data.lat", pos, bonds, BOX, diameter=1.0, image=atoms["image"])
+        bl.write_data(d / "data.lat", pos, bonds, BOX, diameter=1.0, image=atoms["image"], tilt=tilt)
         read = "read_data data.lat"
     return DECK.format(boundary=boundary, newton=newton, kw=kw, read=read,
                        processors="processors 2 1 1" if np_ == 2 else "",
@@ -136,6 +137,21 @@ def test_beams_across_the_boundaries(lmp, np_):
     assert not res.errors()
     t = res.thermo()
     assert t["c_r[1]"][-1] == pytest.approx(10.0, rel=1e-12)
+    assert abs(t["c_r[2]"][-1]) < 1e-13 and abs(t["c_s"][-1]) < 1e-13
+
+
+@pytest.mark.parametrize("np_", [1, 2])
+def test_triclinic_box(lmp, np_):
+    """xy tilt 20: the 70 um beam along x is an error; a beam across y (image flag +1, the
+    tilt shifts its unwrapped x by 20) and the 70 um beam made short by image -1 are not."""
+    res = lmp(deck(lmp.dir, LONG, np_=np_, tilt=20.0), np=np_, check=False, timeout=60)
+    check_error(res, 1, 2, 70, 100, "x", 30)
+    atoms = dict(pos=[[10.0, 20.0], [80.0, 20.0], [30.0, 75.0], [15.0, 5.0]],
+                 image=[[0, 0], [-1, 0], [0, 0], [0, 1]], bonds=np.array([[0, 1], [2, 3]]))
+    res = lmp(deck(lmp.dir, atoms, np_=np_, tilt=20.0, stretch=(0.0, 0.0)), np=np_, timeout=60)
+    assert not res.errors()
+    t = res.thermo()
+    assert t["c_r[1]"][-1] == pytest.approx(30.0, rel=1e-12)
     assert abs(t["c_r[2]"][-1]) < 1e-13 and abs(t["c_s"][-1]) < 1e-13
 
 
