@@ -172,10 +172,27 @@ def lmp_env(lmp, isa=None):
     return env
 
 
+_KNOWS_REFERENCE = {}
+
+
+def knows_reference(lmp):
+    """Whether lmp's bond_style timoshenko takes the keyword reference (a --base-lmp built
+    before it takes the minimum image without it)."""
+    if lmp not in _KNOWS_REFERENCE:
+        deck = "units micro\ndimension 2\natom_style bpm/sphere\nbond_style timoshenko reference minimum_image\n"
+        p = subprocess.run([lmp, "-log", "none", "-screen", "none"], input=deck, capture_output=True, text=True,
+                           env=lmp_env(lmp))
+        _KNOWS_REFERENCE[lmp] = p.returncode == 0
+    return _KNOWS_REFERENCE[lmp]
+
+
 def run(lmp, d, variant, dt, nsteps, isa=None, check=True):
     style = base_style(variant)
     tag = variant.replace("@", "_")
-    (d / f"in.{tag}").write_text(script(style, dt, nsteps))
+    text = script(style, dt, nsteps)
+    if variant == "timoshenko_base" and not knows_reference(lmp):
+        text = text.replace(" reference minimum_image", "")
+    (d / f"in.{tag}").write_text(text)
     t0 = time.time()
     p = subprocess.run([lmp, "-in", f"in.{tag}", "-log", f"log.{tag}", "-screen", "none"],
                        cwd=d, capture_output=True, text=True, env=lmp_env(lmp, isa))

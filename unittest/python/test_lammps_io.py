@@ -4,7 +4,8 @@ files, and the one table of fix beam/break's event columns.
 * the event table against the fix's documentation (doc/fix_beam_break.rst: the column
   count and the table of column names, in order) and against the names the example decks
   give the crack-dump columns (examples/common/crack_columns.lmp, dump_modify colname);
-* data files: write -> read round trip (all digits), the specimen tool's file read back;
+* data files: write -> read round trip (all digits, optional image flags), the specimen tool's
+  file read back;
 * dump files: multi-snapshot custom and local files, any label word, empty snapshots.
 """
 import io
@@ -66,6 +67,20 @@ def test_data_round_trip(tmp_path):
     assert d["bond_coeffs"][:, 2].tolist() == [1.5, 2.5]
     xy = L.atom_positions(d)
     assert np.array_equal(xy[1:], pos) and np.isnan(xy[0]).all()
+
+
+def test_data_image_flags(tmp_path):
+    """Optional image flags: columns ix iy iz after z (iz = 0); without them none."""
+    pos = np.array([[10.0, 20.0], [80.0, 20.0], [5.0, 70.0]])
+    img = np.array([[0, 0], [-1, 0], [2, -3]])
+    for image, cols in ((img, 11), (None, 8)):
+        buf = io.StringIO()
+        L.write_data(buf, "# test", (0.0, 100.0, 0.0, 80.0), pos, 1.0, 1.0, bonds=[[0, 1]], image=image)
+        (tmp_path / "i.data").write_text(buf.getvalue())
+        d = L.read_data(tmp_path / "i.data")
+        assert d["atoms"].shape == (3, cols)
+        if image is not None:
+            assert d["atoms"][:, 8:].astype(int).tolist() == [[0, 0, 0], [-1, 0, 0], [2, -3, 0]]
 
 
 def test_reads_velocities_of_a_lammps_written_file(tmp_path):
