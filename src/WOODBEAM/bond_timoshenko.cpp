@@ -684,7 +684,8 @@ void BondTimoshenko::read_restart(FILE *fp)
   read_restart_settings(fp);
 }
 
-// the keyword reference, tagged so that a restart file without it is recognised
+// the keyword reference, tagged so that a restart file without it (an older WOODBEAM
+// version, which took every reference by the minimum image) is recognised
 static constexpr int SETTINGS_TAG = 0x57420000;
 
 void BondTimoshenko::write_restart_settings(FILE *fp)
@@ -696,12 +697,18 @@ void BondTimoshenko::write_restart_settings(FILE *fp)
 void BondTimoshenko::read_restart_settings(FILE *fp)
 {
   int v = 0;
-  if (comm->me == 0) utils::sfread(FLERR, &v, sizeof(int), 1, fp, nullptr, error);
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &v, sizeof(int), 1, fp, nullptr, error);
+    if (v != SETTINGS_TAG + REF_IMAGE && v != SETTINGS_TAG + REF_MINIMUM_IMAGE) {
+      v = SETTINGS_TAG + REF_MINIMUM_IMAGE;    // the next section's: give it back
+      if (fseek(fp, -(long) sizeof(int), SEEK_CUR) != 0)
+        error->one(FLERR, "Bond style timoshenko: cannot read the restart file back");
+      error->warning(FLERR,
+                     "Bond style timoshenko: restart file of an older WOODBEAM version without the "
+                     "'reference' setting: beams not stored yet take the minimum image, as then");
+    }
+  }
   MPI_Bcast(&v, 1, MPI_INT, 0, world);
-  if (v != SETTINGS_TAG + REF_IMAGE && v != SETTINGS_TAG + REF_MINIMUM_IMAGE)
-    error->all(FLERR,
-               "Bond style timoshenko: the restart file has no 'reference' setting (a restart file "
-               "of an older WOODBEAM version): not supported, start again from the data file");
   ref_mode = v - SETTINGS_TAG;
 }
 
