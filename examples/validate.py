@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Regenerate doc/validation.md (and doc/validation/*.png) from fresh runs.
 
-usage: examples/validate.py [--seeds 4711 1234 777] [--jobs 2] [--work DIR] [--reuse] [--skip-large]
-                            [--skip-calibration] [--skip-moduli] [--skip-nail] [--out FILE]
+usage: examples/validate.py [--lattice paper [spruce]] [--seeds 4711 1234 777] [--jobs 2] [--work DIR]
+                            [--reuse] [--skip-large] [--skip-calibration] [--skip-moduli] [--skip-nail]
+                            [--out FILE]
 
 Runs, in a scratch copy of examples/ (default build/validation_runs, tools/ linked; the
 table of runs: plan_runs):
@@ -12,7 +13,10 @@ table of runs: plan_runs):
   more values of p1 for every seed (the checks of its zig-zag);
 * the p1/p2 sweep on RT and TR (the calibration of p1);
 * examples/moduli (periodic blocks, homogenised moduli);
-* examples/nail (growing indenter) for every seed, and once with crush yes.
+* examples/nail (growing indenter) for every seed, and once with crush yes;
+each of them for every lattice of --lattice (the decks' -var lattice; default paper only):
+the runs of another lattice than paper have _<lattice> at the end of their names, and the
+report puts the lattices side by side before the sections of each.
 Then measures, per run: peak load and nominal peak stress, displacement at the peak,
 ruptures and peels, and the crack metrics of examples/common/crack_metrics.py (main
 crack direction relative to the load and to the rings, tortuosity, peeling share),
@@ -23,9 +27,11 @@ All runs with three seeds take well over an hour on 2 cores (the six paper-size 
 12-17 min each, two at a time).
 """
 import argparse
+import csv
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -58,9 +64,30 @@ PAPER = {
 # choice run for every seed (CAL_ALL_SEEDS), the others for the first seed.
 SWEEP = [(10.0e3, 2.0), (5.0e3, 2.0), (4.5e3, 2.0), (4.0e3, 2.0), (3.5e3, 2.0), (3.0e3, 2.0), (3.5e3, 3.0)]
 CAL_ALL_SEEDS = [(5.0e3, 2.0), (4.5e3, 2.0), (4.0e3, 2.0), (3.5e3, 2.0), (3.0e3, 2.0)]
-DEFAULT_P = (5.0e3, 2.0)    # the decks' defaults (examples/common/tension.lmp)
+DECK_P2 = 2.0               # the decks' p2 (examples/common/tension.lmp)
+LATTICES = ("paper", "spruce")  # the decks' -var lattice (examples/common/lattice.lmp)
+LATTICE_LMP = EX / "common" / "lattice.lmp"
 # RT45 against p1 (p2 = 2), every seed, default size: where its crack path changes
 RT45_P1 = [3.5e3, 7.0e3]
+
+
+def lattice_tag(lattice):
+    """The decks' ${lattice_tag}: "" for paper, _<lattice> otherwise (run and file names)."""
+    return "" if lattice == "paper" else f"_{lattice}"
+
+
+def deck_p(lattice="paper"):
+    """The decks' (p1, p2) of a lattice: p1 from its line of examples/common/lattice.lmp."""
+    lines = re.finditer(r'if "\$\{lattice\} == (\w+)" then "variable p1 index (\S+)"', LATTICE_LMP.read_text())
+    p1 = {m[1]: float(m[2]) for m in lines}
+    if lattice not in p1:
+        raise KeyError(f"{LATTICE_LMP} sets no p1 for lattice '{lattice}'")
+    return (p1[lattice], DECK_P2)
+
+
+def deck_lattice():
+    """The decks' default lattice (its index line in examples/common/lattice.lmp)."""
+    return re.search(r"^variable lattice index (\w+)", LATTICE_LMP.read_text(), re.M)[1]
 
 
 @dataclass(frozen=True)
@@ -152,18 +179,25 @@ def run(cwd, deck, args=(), log="run.txt"):
     return cwd
 
 
-def tension_job(ex, cfg, seed, reuse, p=None, size="default", rings="outward"):
-    """One run of a notched tension deck; p = (p1, p2) other than the decks' defaults;
-    rings = inward: the RT45 deck with -var rings inward (files rt45_inward_<size>.*)."""
+def tension_run_name(cfg, seed, p=None, size="default", rings="outward", lattice="paper"):
+    """The run directory's name of a tension_job (the lattice_tag last)."""
     base = cfg if rings == "outward" else f"{cfg}_{rings}"
     name = f"{base}_s{seed}" if p is None else f"{base}_s{seed}_p1_{p[0]:g}_p2_{p[1]:g}"
-    d = ex / (name if size == "default" else f"{name}_{size}")
-    csv = d / "out" / f"{base}_{size}_load_displacement.csv"
+    return (name if size == "default" else f"{name}_{size}") + lattice_tag(lattice)
+
+
+def tension_job(ex, cfg, seed, reuse, p=None, size="default", rings="outward", lattice="paper"):
+    """One run of a notched tension deck; p = (p1, p2) other than the decks' defaults;
+    rings = inward: the RT45 deck with -var rings inward (files rt45_inward_<size>.*);
+    lattice: the deck's -var lattice (run and files named with its lattice_tag)."""
+    base, tag = (cfg if rings == "outward" else f"{cfg}_{rings}"), lattice_tag(lattice)
+    d = ex / tension_run_name(cfg, seed, p, size, rings, lattice)
+    csv = d / "out" / f"{base}_{size}{tag}_load_displacement.csv"
     if reuse and csv.is_file() and (d / "out" / "cracks.final.dump").is_file():
         return d
     d.mkdir(exist_ok=True)
     shutil.copy(EX / f"{cfg}_tension" / f"in.{cfg}_tension", d)
-    args = ["-var", "seed", str(seed), "-var", "size", size]
+    args = ["-var", "seed", str(seed), "-var", "size", size, "-var", "lattice", lattice]
     if p is not None:
         args += ["-var", "p1", f"{p[0]:g}", "-var", "p2", f"{p[1]:g}"]
     if rings != "outward":
@@ -171,12 +205,14 @@ def tension_job(ex, cfg, seed, reuse, p=None, size="default", rings="outward"):
     return run(d, f"in.{cfg}_tension", args)
 
 
-def other_job(ex, name, reuse):
+def other_job(ex, name, reuse, lattice="paper"):
     """One run of examples/moduli or examples/nail: nail = first seed, nail_s<seed> the
-    others, nail_crush = bending rupture also in compression."""
-    d = ex / name
+    others, nail_crush = bending rupture also in compression; lattice: -var lattice (the
+    run named with its lattice_tag)."""
+    d = ex / (name + lattice_tag(lattice))
     src, args = (("nail", ["-var", "crush", "yes"]) if name == "nail_crush" else
                  ("nail", ["-var", "seed", name[6:]]) if name.startswith("nail_s") else (name, []))
+    args = [*args, "-var", "lattice", lattice]
     done = d / "out" / ("moduli.md" if name == "moduli" else "cracks.final.dump")
     if reuse and done.is_file():
         return d
@@ -192,8 +228,10 @@ def seed_mean(rs, k):
     return np.nanmean([r.get(k, np.nan) for r in rs])
 
 
-def calibration_table(res):
-    """Markdown rows of the p1/p2 sweep; res[(cfg, p)] = [tension_result of each seed run]."""
+def calibration_table(res, dp=None):
+    """Markdown rows of the p1/p2 sweep; res[(cfg, p)] = [tension_result of each seed run];
+    dp: the decks' (p1, p2) (deck_p; default the paper lattice's)."""
+    dp = dp or deck_p()
     rows = ["| p1 (MPa) | p2 | seeds | RT peel share | RT crack angle to rings (°) | TR peel share | "
             "TR main-crack peel share | TR crack angle to load (°) | TR tortuosity |",
             "|---|---|---|---|---|---|---|---|---|"]
@@ -204,7 +242,7 @@ def calibration_table(res):
                  col(rt, "angle_ring_deg", "{:.0f}"), col(tr, "peel_share", "{:.2f}"),
                  col(tr, "peel_share_main", "{:.2f}"), col(tr, "angle_load_deg", "{:.0f}"),
                  col(tr, "tortuosity", "{:.2f}")]
-        if p == DEFAULT_P:
+        if p == dp:
             cells = [f"**{c}**" for c in cells]
         rows.append("| " + " | ".join(cells) + " |")
     return rows
@@ -219,8 +257,9 @@ def calibration_pick(res):
     return max(ok) if ok else None
 
 
-def calibration_text(res, pick, nseeds):
-    """What the sweep says about the decks' p1 (the text follows the numbers)."""
+def calibration_text(res, pick, nseeds, dp=None):
+    """What the sweep says about the decks' p1 dp[0] (the text follows the numbers)."""
+    dp = dp or deck_p()
     def m(c, p1, k):
         return seed_mean(res[(c, (p1, 2.0))], k)
     first = [(p[0], res[("tr", p)][0].get("peel_share", np.nan)) for p in CAL_ALL_SEEDS]
@@ -232,18 +271,19 @@ def calibration_text(res, pick, nseeds):
              [f"It is the largest p1 run on every seed; the next value of the sweep, {above[0] / 1e3:g} MPa (first seed),",
               f"fails the rule (TR peel share {res[('tr', (above[0], 2.0))][0].get('peel_share', np.nan):.2f}), and the values "
               f"in between were not run on RT and TR, so the rule's own value lies between {pick / 1e3:g} and {above[0] / 1e3:g} MPa."])
-    if pick == DEFAULT_P[0]:
+    if pick == dp[0]:
         return [f"On the means of the {nseeds} seeds the rule picks p1 = {pick / 1e3:g} MPa, the decks' value.", *bound,
                 f"For the first seed alone the TR peel share is {mono}monotonic in p1 ({first_txt}); "
                 "the decks' former 3.5 MPa was",
                 "chosen on that seed, before this sweep ran every seed.", ""]
     said = (f"the rule picks p1 = {pick / 1e3:g} MPa" if pick else "no p1 of the sweep meets the rule")
-    vals = [DEFAULT_P[0]] + ([pick] if pick else [])
-    return [f"On the means of the {nseeds} seeds {said}; the decks use {DEFAULT_P[0] / 1e3:g} MPa. For",
+    vals = [dp[0]] + ([pick] if pick else [])
+    return [f"On the means of the {nseeds} seeds {said}; the decks use {dp[0] / 1e3:g} MPa. For",
             f"the first seed the TR peel share is {first_txt}. Means over the seeds: " + "; ".join(
                 f"{p1 / 1e3:g} MPa: TR {m('tr', p1, 'peel_share'):.2f}, RT {m('rt', p1, 'peel_share'):.2f}, "
                 f"RT crack {m('rt', p1, 'angle_ring_deg'):.0f}° to the rings" for p1 in vals) + ".",
-            *bound, *([] if pick is None else ["Moving the decks to the rule's value changes every run below; it is not done yet."]), ""]
+            *bound, *([] if pick is None else ["Moving the decks to the rule's value (its p1 line in "
+                                               "`examples/common/lattice.lmp`) changes every run below; it is not done yet."]), ""]
 
 
 def notch_tip(meta):
@@ -252,8 +292,8 @@ def notch_tip(meta):
     return np.array([n["center_x_um"], n["depth_um"]])
 
 
-def tension_result(d, cfg, size="default", stem=None):
-    spec = f"{stem or cfg}_{size}"
+def tension_result(d, cfg, size="default", stem=None, tag=""):
+    spec = f"{stem or cfg}_{size}{tag}"
     ld = np.genfromtxt(d / "out" / f"{spec}_load_displacement.csv", delimiter=",", names=True)
     meta = json.load(open(d / f"{spec}.json"))
     pk = summary.peak(ld)
@@ -303,6 +343,8 @@ def fmt(vals, f="{:.3g}"):
 
 def parse_args(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--lattice", nargs="+", choices=LATTICES, default=["paper"],
+                    help="the lattices (-var lattice of every deck), side by side in the report; default paper")
     ap.add_argument("--seeds", type=int, nargs="+", default=[4711, 1234, 777])
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--work", type=Path, default=REPO / "build" / "validation_runs")
@@ -321,10 +363,19 @@ GROUPS = ("large", "inward_large", "inward", "rt45_p1", "tension", "other", "swe
 
 
 def plan_runs(a, ex):
-    """The table of runs, [(group, key, job, arguments)], in the order they are started:
-    the long paper-size runs first, so that the short ones fill the gaps."""
+    """The table of runs, [(lattice, group, key, job, arguments)] for every lattice of
+    a.lattice, in the order they are started: group by group of GROUPS (the long paper-size
+    runs first, so that the short ones fill the gaps), the lattices in turn within each."""
+    plan = [(lat, *run) for lat in dict.fromkeys(a.lattice) for run in lattice_runs(a, ex, lat)]
+    return sorted(plan, key=lambda r: GROUPS.index(r[1]))
+
+
+def lattice_runs(a, ex, lattice):
+    """The runs of one lattice, [(group, key, job, arguments)]."""
+    dp = deck_p(lattice)
+
     def tension(cfg, seed, p=None, size="default", rings="outward"):
-        return tension_job, (ex, cfg, seed, a.reuse, p, size, rings)
+        return tension_job, (ex, cfg, seed, a.reuse, p, size, rings, lattice)
     plan = []
     if not a.skip_large:
         plan += [("large", s, *tension("rt45", s, size="large")) for s in a.seeds]
@@ -337,20 +388,20 @@ def plan_runs(a, ex):
     others = [] if a.skip_moduli else ["moduli"]
     if not a.skip_nail and (EX / "nail" / "in.nail").is_file():
         others += ["nail", *[f"nail_s{sd}" for sd in a.seeds[1:]], "nail_crush"]
-    plan += [("other", n, other_job, (ex, n, a.reuse)) for n in others]
+    plan += [("other", n, other_job, (ex, n, a.reuse, lattice)) for n in others]
     if not a.skip_calibration:
         plan += [("sweep", (c, p, sd), *tension(c, sd, p)) for p in SWEEP for c in ("rt", "tr")
-                 for sd in (a.seeds if p in CAL_ALL_SEEDS else a.seeds[:1]) if p != DEFAULT_P]
+                 for sd in (a.seeds if p in CAL_ALL_SEEDS else a.seeds[:1]) if p != dp]
     return plan
 
 
 def execute(plan, jobs):
-    """Run the plan on ``jobs`` threads: dirs[group][key] = run directory."""
-    dirs = {g: {} for g in GROUPS}
+    """Run the plan on ``jobs`` threads: dirs[lattice][group][key] = run directory."""
+    dirs = {lat: {g: {} for g in GROUPS} for lat in dict.fromkeys(r[0] for r in plan)}
     with ThreadPoolExecutor(jobs) as pool:
-        futs = [(g, k, pool.submit(job, *args)) for g, k, job, args in plan]
-        for g, k, f in futs:
-            dirs[g][k] = f.result()
+        futs = [(lat, g, k, pool.submit(job, *args)) for lat, g, k, job, args in plan]
+        for lat, g, k, f in futs:
+            dirs[lat][g][k] = f.result()
     return dirs
 
 
@@ -366,52 +417,76 @@ class Measured:
     sweep: dict                # (cfg, p) -> [result of each seed]; None if not run
     moduli: Path               # run directory of examples/moduli or None
     nail: dict                 # nail_measures or None
+    lattice: str = "paper"     # the decks' -var lattice of these runs
+
+    @property
+    def tag(self):
+        """lattice_tag: the suffix of this lattice's run, file and picture names."""
+        return lattice_tag(self.lattice)
+
+    @property
+    def p(self):
+        """The decks' (p1, p2) of this lattice."""
+        return deck_p(self.lattice)
 
 
-def measure(seeds, dirs):
-    results = {c: {s: tension_result(dirs["tension"][(c, s)], c) for s in seeds} for c in CFGS}
+def measure(seeds, dirs, lattice="paper"):
+    """Measured of one lattice's runs (dirs = execute(...)[lattice])."""
+    def res(d, cfg, size="default", stem=None):
+        return tension_result(d, cfg, size, stem, lattice_tag(lattice))
+    results = {c: {s: res(dirs["tension"][(c, s)], c) for s in seeds} for c in CFGS}
     m = Measured(seeds, results,
-                 large={s: tension_result(d, "rt45", "large") for s, d in dirs["large"].items()},
-                 inward={s: tension_result(d, "rt45", "default", "rt45_inward") for s, d in dirs["inward"].items()},
-                 inward_large={s: tension_result(d, "rt45", "large", "rt45_inward")
-                               for s, d in dirs["inward_large"].items()},
-                 p45={p1: {s: tension_result(dirs["rt45_p1"][(p1, s)], "rt45") for s in seeds} for p1 in RT45_P1}
+                 large={s: res(d, "rt45", "large") for s, d in dirs["large"].items()},
+                 inward={s: res(d, "rt45", "default", "rt45_inward") for s, d in dirs["inward"].items()},
+                 inward_large={s: res(d, "rt45", "large", "rt45_inward") for s, d in dirs["inward_large"].items()},
+                 p45={p1: {s: res(dirs["rt45_p1"][(p1, s)], "rt45") for s in seeds} for p1 in RT45_P1}
                  if dirs["rt45_p1"] else {},
-                 sweep=None, moduli=dirs["other"].get("moduli"), nail=None)
+                 sweep=None, moduli=dirs["other"].get("moduli"), nail=None, lattice=lattice)
     if dirs["sweep"]:
         m.sweep = {}
         for (c, p, sd), d in sorted(dirs["sweep"].items(), key=lambda kv: seeds.index(kv[0][2])):
-            m.sweep.setdefault((c, p), []).append(tension_result(d, c))
+            m.sweep.setdefault((c, p), []).append(res(d, c))
         for c in ("rt", "tr"):
-            m.sweep[(c, DEFAULT_P)] = list(results[c].values())
+            m.sweep[(c, m.p)] = list(results[c].values())
     if "nail" in dirs["other"]:
-        m.nail = nail_measures(seeds, dirs["other"])
+        m.nail = nail_measures(seeds, dirs["other"], lattice_tag(lattice))
     return m
 
 
-def nail_measures(seeds, odirs):
+def nail_measures(seeds, odirs, tag=""):
     """examples/nail/nail_metrics of the nail runs: the first seed, every seed, crush yes."""
     sys.path.insert(0, str(EX / "nail"))
     import nail_metrics
-    first = nail_metrics.metrics(odirs["nail"])
-    crush = nail_metrics.metrics(odirs["nail_crush"])
-    by_seed = {seeds[0]: first, **{sd: nail_metrics.metrics(odirs[f"nail_s{sd}"]) for sd in seeds[1:]}}
+
+    def metrics(name):
+        return nail_metrics.metrics(odirs[name], spec=f"nail_default{tag}")
+    first = metrics("nail")
+    crush = metrics("nail_crush")
+    by_seed = {seeds[0]: first, **{sd: metrics(f"nail_s{sd}") for sd in seeds[1:]}}
     return dict(first=first, crush=crush, seeds=by_seed, dir=odirs["nail"], text=nail_metrics.describe(first))
 
 
 def figures(m, dirs, figdir):
-    """The report's pictures: copies of the runs' crack pictures and the load-displacement curves."""
-    seeds = m.seeds
+    """The report's pictures (names: figure_name): copies of the runs' crack pictures and the
+    load-displacement curves."""
+    seeds, t = m.seeds, m.tag
     if dirs["inward_large"]:
-        shutil.copy(dirs["inward_large"][seeds[0]] / "out" / "rt45_inward_large_cracks.png",
-                    figdir / "rt45_inward_large_cracks.png")
+        shutil.copy(dirs["inward_large"][seeds[0]] / "out" / f"rt45_inward_large{t}_cracks.png",
+                    figdir / figure_name("rt45_inward_large_cracks", t))
     if m.large:
-        shutil.copy(dirs["large"][seeds[0]] / "out" / "rt45_large_cracks.png", figdir / "rt45_large_cracks.png")
-    plot_curves(m.results, seeds, figdir / "load_displacement.png")
+        shutil.copy(dirs["large"][seeds[0]] / "out" / f"rt45_large{t}_cracks.png",
+                    figdir / figure_name("rt45_large_cracks", t))
+    plot_curves(m.results, seeds, figdir / figure_name("load_displacement", t))
     for c in CFGS:
-        shutil.copy(dirs["tension"][(c, seeds[0])] / "out" / f"{c}_default_cracks.png", figdir / f"{c}_cracks.png")
+        shutil.copy(dirs["tension"][(c, seeds[0])] / "out" / f"{c}_default{t}_cracks.png",
+                    figdir / figure_name(f"{c}_cracks", t))
     if m.nail:
-        shutil.copy(m.nail["dir"] / "out" / "nail_cracks.png", figdir / "nail_cracks.png")
+        shutil.copy(m.nail["dir"] / "out" / "nail_cracks.png", figdir / figure_name("nail_cracks", t))
+
+
+def figure_name(stem, tag=""):
+    """File name of a report picture in doc/validation/: the lattice_tag before .png."""
+    return f"{stem}{tag}.png"
 
 
 def main(argv=None):
@@ -420,21 +495,42 @@ def main(argv=None):
     figdir = a.out.parent / "validation"
     figdir.mkdir(exist_ok=True)
     dirs = execute(plan_runs(a, ex), a.jobs)
-    m = measure(a.seeds, dirs)
-    figures(m, dirs, figdir)
-    a.out.write_text("\n".join(report(m)) + "\n")
+    ms = [measure(a.seeds, dirs[lat], lat) for lat in dirs]
+    for m in ms:
+        figures(m, dirs[m.lattice], figdir)
+        if m.sweep:
+            pick = calibration_pick(m.sweep)
+            print(f"validate.py: lattice {m.lattice}: the calibration rule picks p1 = "
+                  + (f"{pick / 1e3:g} MPa" if pick else "none of the sweep")
+                  + f" (seeds {', '.join(map(str, a.seeds))}); the decks use {m.p[0] / 1e3:g} MPa, set in {LATTICE_LMP}")
+    a.out.write_text("\n".join(report(ms)) + "\n")
     print(f"validate.py: wrote {a.out} and {figdir}/")
 
 
 # ---------------------------------------------------------------------------
 # the report, one function per section
 
-def report(m):
-    """The markdown lines of doc/validation.md."""
+def report(ms):
+    """The markdown lines of doc/validation.md; ms: the Measured of each lattice (or one).
+    The paper lattice alone: its sections; else the lattices side by side, then the
+    sections of each lattice under its own heading."""
+    ms = [ms] if isinstance(ms, Measured) else list(ms)
+    if [m.lattice for m in ms] == ["paper"]:
+        return [*intro_section(ms[0].seeds), *lattice_sections(ms[0])]
+    L = [*intro_section(ms[0].seeds), *side_by_side_section(ms)]
+    for m in ms:
+        L += [f"## The {m.lattice} lattice (`-var lattice {m.lattice}`), section by section", "",
+              *(f"#{line}" if line.startswith("#") else line for line in lattice_sections(m))]
+    return L
+
+
+def lattice_sections(m):
+    """The sections of one lattice's runs."""
     means = seed_means(m.results)
-    return [*intro_section(m.seeds), *moduli_section(m.moduli), *calibration_section(m.sweep, len(m.seeds)),
-            *tension_section(m.results, means), *wall_family_section(m.results), *latewood_text(latewood_groups(m)),
-            *config_sections(m), *nail_section(m.nail, m.seeds), *summary_section(m, means), *peak_section(means)]
+    return [*moduli_section(m.moduli), *calibration_section(m.sweep, len(m.seeds), m.p),
+            *tension_section(m.results, means, m.tag), *wall_family_section(m.results),
+            *latewood_text(latewood_groups(m)), *config_sections(m), *nail_section(m.nail, m.seeds, m.tag),
+            *summary_section(m, means), *peak_section(means)]
 
 
 def intro_section(seeds):
@@ -479,8 +575,9 @@ def moduli_section(moduli_dir):
             *(moduli_dir / "out" / "moduli.md").read_text().splitlines(), ""]
 
 
-def calibration_section(sweep, nseeds):
-    """The p1 calibration: the rule, the sweep table and what it says; sweep = Measured.sweep."""
+def calibration_section(sweep, nseeds, dp=None):
+    """The p1 calibration: the rule, the sweep table and what it says; sweep = Measured.sweep,
+    dp = the decks' (p1, p2) of its lattice."""
     tr_peels, rt_ruptures, rt_rings = (RULE[n] for n in CALIBRATION_RULES)
     L = ["## Calibration of the debonding stress p1", "",
          "All ruptures in all three configurations are bending failures (at failure the tension",
@@ -498,8 +595,8 @@ def calibration_section(sweep, nseeds):
     if sweep is None:
         return L + ["(Sweep left out: --skip-calibration.)", ""]
     return L + ["Sweep on RT and TR (runs of this script; mean ± standard deviation over the seeds run;",
-                "bold: the decks' defaults):", "", *calibration_table(sweep), "",
-                *calibration_text(sweep, calibration_pick(sweep), nseeds)]
+                "bold: the decks' defaults):", "", *calibration_table(sweep, dp), "",
+                *calibration_text(sweep, calibration_pick(sweep), nseeds, dp)]
 
 
 # columns of the notched tension table: measure -> format
@@ -513,9 +610,9 @@ def seed_means(results):
     return {c: {k: seed_mean(list(results[c].values()), k) for k in TENSION_COLUMNS} for c in CFGS}
 
 
-def tension_section(results, means):
+def tension_section(results, means, tag=""):
     L = ["## Notched tension: RT, TR, RT45", "",
-         "![load-displacement](validation/load_displacement.png)", "",
+         f"![load-displacement](validation/{figure_name('load_displacement', tag)})", "",
          "Mean ± sample standard deviation over the seeds (number of runs in brackets).",
          "Main crack = largest cluster of broken-beam midpoints (links < 45 µm); angles of its",
          "principal axis, folded to [0°, 90°]; tortuosity = length of the binned crack path / its",
@@ -564,27 +661,27 @@ def config_sections(m):
     for c in CFGS:
         rs = list(m.results[c].values())
         L += [f"### {c.upper()}", "", f"Paper: {PAPER[c]}.", "",
-              f"![{c} cracks](validation/{c}_cracks.png)", "",
+              f"![{c} cracks](validation/{figure_name(f'{c}_cracks', m.tag)})", "",
               "Per seed: " + "; ".join(seed_line(s, r) for s, r in zip(m.seeds, rs)) + ".", ""]
         if c == "rt45" and m.large:
             L += ["#### RT45 at the paper size (`-var size large`, 6 x 3 mm, 0.75 mm notch)", "",
                   "The paper's specimen: 2.5 times the default in every length, so the crack from the notch",
                   "crosses about two rings before it reaches the far edge (one at the default size).", "",
-                  "![rt45 large cracks](validation/rt45_large_cracks.png)", "",
+                  f"![rt45 large cracks](validation/{figure_name('rt45_large_cracks', m.tag)})", "",
                   "Per seed: " + "; ".join(seed_line(s, m.large[s]) for s in m.seeds) + ".", ""]
         if c == "rt45":
-            L += rt45_study(m.inward, m.inward_large, {DEFAULT_P[0]: m.results["rt45"], **m.p45})
+            L += rt45_study(m.inward, m.inward_large, {m.p[0]: m.results["rt45"], **m.p45}, m.p[0], m.tag)
     return L
 
 
-def nail_section(nail, seeds):
+def nail_section(nail, seeds, tag=""):
     if nail is None:
         return []
     by_seed = nail["seeds"]
     nm_t = [r.get("t_share", np.nan) for r in by_seed.values()]
     return ["## Nail permeation (examples/nail)", "",
             "Paper: a growing circular object in the centre; crack growth mainly in the tangential direction.", "",
-            "![nail](validation/nail_cracks.png)", "", f"Seed {seeds[0]} (picture): " + nail["text"], "",
+            f"![nail](validation/{figure_name('nail_cracks', tag)})", "", f"Seed {seeds[0]} (picture): " + nail["text"], "",
             "All seeds, share of the broken walls outside the contact zone within 45° of T: " + ", ".join(
                 f"seed {sd} {100 * r.get('t_share', np.nan):.0f} % of {r.get('n_outside', 0)}" for sd, r in by_seed.items())
             + f"; mean {100 * np.nanmean(nm_t):.0f} ± {100 * np.nanstd(nm_t, ddof=1):.0f} %.", "",
@@ -723,8 +820,10 @@ def zigzag_count(rs):
     return f"the whole sequence in {n} of the {len(rs)} seeds alone"
 
 
-def rt45_study(inward, inward_large, by_p1):
-    """Markdown of the two RT45 checks of the missing deflection: the rings turned, and p1."""
+def rt45_study(inward, inward_large, by_p1, deck_p1=None, tag=""):
+    """Markdown of the two RT45 checks of the missing deflection: the rings turned, and p1
+    (deck_p1: the decks' p1, default the paper lattice's)."""
+    deck_p1 = deck_p()[0] if deck_p1 is None else deck_p1
     L = ["#### RT45 with the rings turned (`-var rings inward`)", "",
          "The same lattice turned by 180° (specimen tool `--beta 225`): the crack from the notch grows",
          "towards the pith, crosses 0.25 mm of earlywood and meets the latewood face of the previous",
@@ -735,7 +834,8 @@ def rt45_study(inward, inward_large, by_p1):
     if inward_large:
         L += ["Paper size: " + "; ".join(f"{seed_line(s, r)} (sequence: {zigzag_verdict({s: r})})"
                                          for s, r in inward_large.items()) + ".", "",
-              f"![rt45 inward large cracks](validation/rt45_inward_large_cracks.png) (seed {next(iter(inward_large))})", ""]
+              f"![rt45 inward large cracks](validation/{figure_name('rt45_inward_large_cracks', tag)}) "
+              f"(seed {next(iter(inward_large))})", ""]
     L += ["#### RT45 against the debonding stress p1 (default size, every seed)", "",
           "p1 is the lever between the two crack paths of the model: radial cracks peel the t walls,",
           "cracks along the rings rupture the l walls of the earlywood. Sequence: the test of the",
@@ -746,7 +846,7 @@ def rt45_study(inward, inward_large, by_p1):
     for p1, rs in sorted(by_p1.items()):
         v = list(rs.values())
         ph = "; ".join(f"{r:.2f} / {t:.2f}" for r, t in zigzag_phases(rs))
-        cells = [f"{p1 / 1e3:g}" + (" (decks)" if p1 == DEFAULT_P[0] else ""), fmt([r["peak_MPa"] for r in v], "{:.3f}"),
+        cells = [f"{p1 / 1e3:g}" + (" (decks)" if p1 == deck_p1 else ""), fmt([r["peak_MPa"] for r in v], "{:.3f}"),
                  fmt([r.get("peel_share", np.nan) for r in v], "{:.2f}"),
                  fmt([r.get("angle_ring_deg", np.nan) for r in v], "{:.0f}"), ph or "too few walls",
                  f"{zigzag_verdict(rs)} ({zigzag_count(rs)})"]
@@ -774,6 +874,130 @@ def nail_discussion(nm, nc, seeds):
     return [f"The damage leaves the contact zone but grows about as much along R as along T ({100 * t_mean:.0f} %",
             "of the walls outside it within 45° of T, mean of the seeds), so the tangential crack",
             "growth of the paper is not reproduced.", *crush]
+
+
+# ---------------------------------------------------------------------------
+# the lattices side by side (report with --lattice other than paper alone)
+
+MODULI = ("E_R", "E_T", "G_RT", "nu_RT")     # the columns of examples/moduli's out/moduli.csv
+
+
+def block_moduli(moduli_dir, lattice):
+    """(moduli of the lattice's periodic block, LAMMPS energy route; the spruce table) from
+    the out/moduli.csv of examples/moduli (the paper lattice: its graded block)."""
+    with open(moduli_dir / "out" / "moduli.csv") as f:
+        rows = list(csv.DictReader(f))
+    name = "graded" if lattice == "paper" else lattice
+    got = next(r for r in rows if r["lattice"] == name and r["method"].startswith("LAMMPS energy"))
+    ref = next(r for r in rows if r["lattice"] == "spruce wood")
+    return {k: float(got[k]) for k in MODULI}, {k: float(ref[k]) for k in MODULI}
+
+
+def moduli_side_by_side(ms):
+    """The four moduli of each lattice's block against the spruce table."""
+    have = [(m.lattice, block_moduli(m.moduli, m.lattice)) for m in ms if m.moduli is not None]
+    if not have:
+        return []
+    ref = have[0][1][1]
+    L = ["### Moduli against the spruce table", "",
+         "Periodic 1 x 1 mm block of each lattice (one ring), LAMMPS energy route (examples/moduli).", "",
+         "| modulus | spruce (Wittel et al.) | " + " | ".join(f"{lat}: block | {lat}: deviation" for lat, _ in have) + " |",
+         "|---|---|" + "---|---|" * len(have)]
+    for k in MODULI:
+        f = "{:.3f}" if k == "nu_RT" else "{:.1f}"
+        L.append(f"| {k} | {f.format(ref[k])} | " + " | ".join(
+            f"{f.format(got[k])} | {100 * (got[k] / ref[k] - 1):+.1f} %" for _, (got, _r) in have) + " |")
+    return L + [""]
+
+
+def row_cells(row):
+    """The cells of a markdown table row '| a | b | c |'."""
+    return [c.strip() for c in row.strip().strip("|").split(" | ")]
+
+
+def observations_side_by_side(ms):
+    """The summary table (summary_section) of every lattice, one measured/verdict pair of
+    columns per lattice, rows matched by the observation."""
+    cols = []
+    for m in ms:
+        rows = summary_section(m, seed_means(m.results))[4:]
+        cols.append({row_cells(r)[0]: row_cells(r)[1:] for r in rows})
+    obs = list(dict.fromkeys(o for c in cols for o in c))
+    L = ["### The paper's observations per lattice", "",
+         f"Means over the seeds {', '.join(map(str, ms[0].seeds))}; verdicts by the rules of `validate.RULES`.", "",
+         "| observation (Wittel et al.) | " + " | ".join(f"{m.lattice}: measured | {m.lattice}: reproduced?" for m in ms) + " |",
+         "|---|" + "---|---|" * len(ms)]
+    for o in obs:
+        L.append(f"| {o} | " + " | ".join(" | ".join(c.get(o, ["not run", ""])) for c in cols) + " |")
+    return L + [""]
+
+
+def zigzag_seed_table(ms):
+    """The RT45 sequence (radial start, deflection along the rings, radial end) of the crack
+    from the notch, per lattice, specimen and seed."""
+    L = ["### The RT45 sequence per seed", "",
+         "Crack from the notch in breaking order, thirds early / middle / late, share radial / along the rings;",
+         "sequence: radial, along the rings, radial (`zigzag_verdict`).", "",
+         "| lattice | specimen | seed | early | middle | late | sequence |", "|---|---|---|---|---|---|---|"]
+    for m in ms:
+        groups = [("default size", m.results["rt45"]), ("rings turned", m.inward),
+                  ("paper size", m.large), ("paper size, rings turned", m.inward_large)]
+        for label, rs in groups:
+            for s, r in rs.items():
+                ph = [f"{a:.2f} / {b:.2f}" for a, b in zigzag_phases({s: r})] or ["too few walls"] * 3
+                L.append(f"| {m.lattice} | {label} | {s} | " + " | ".join(ph) + f" | {zigzag_verdict({s: r})} |")
+    return L + [""]
+
+
+def calibration_side_by_side(ms):
+    """The p1 of each lattice: the decks' value and the calibration rule's pick."""
+    L = ["### The debonding stress p1 per lattice", "",
+         "The same rule for every lattice (calibration_pick: the largest p1 of the sweep at which "
+         + ", ".join(RULE[n].says for n in CALIBRATION_RULES) + f"), on the means of the seeds run; "
+         f"the decks' value is set in `examples/common/lattice.lmp`.", "",
+         "| lattice | decks' p1 (MPa) | the rule's p1 (MPa) |", "|---|---|---|"]
+    for m in ms:
+        pick = calibration_pick(m.sweep) if m.sweep else None
+        said = ("sweep not run" if not m.sweep else "none of the sweep" if pick is None else f"{pick / 1e3:g}")
+        L.append(f"| {m.lattice} | {m.p[0] / 1e3:g} | {said} |")
+    return L + [""]
+
+
+def reproduced(m):
+    """The names of the RULES that hold for a lattice's runs (the rules of the runs it has),
+    and the number of those rules, plus the RT45 sequence on the seed means (zigzag_verdict)."""
+    by_cfg = {c: list(m.results[c].values()) for c in CFGS}
+    if m.nail:
+        by_cfg["nail"] = list(m.nail["seeds"].values())
+    rules = [r for r in RULE.values() if r.runs in by_cfg and (not isinstance(r.hi, str) or r.hi in by_cfg)]
+    held = [r.name for r in rules if r.holds(by_cfg)]
+    held += ["rt45_sequence"] if zigzag_verdict(m.results["rt45"]) == "yes" else []
+    return held, len(rules) + 1
+
+
+def reproduction_count(ms):
+    """Which lattice reproduces more of the paper's observations (RULES and the RT45 sequence)."""
+    counts = {m.lattice: reproduced(m) for m in ms}
+    L = ["### Which lattice reproduces more", ""]
+    L += [f"- {lat}: {len(held)} of {n} ({', '.join(held) or 'none'})" for lat, (held, n) in counts.items()]
+    if len(ms) > 1:
+        best = max(len(h) for h, _ in counts.values())
+        top = [lat for lat, (h, _) in counts.items() if len(h) == best]
+        L += ["", (f"The {top[0]} lattice reproduces more ({best})." if len(top) == 1 else
+                   f"The lattices {' and '.join(top)} reproduce as many ({best}).")
+              + f" The decks' default lattice is `{deck_lattice()}` (examples/common/lattice.lmp)"
+              + ("; by this count it should be changed." if deck_lattice() not in top else ".")]
+    return L + [""]
+
+
+def side_by_side_section(ms):
+    """The lattices side by side: moduli, observations, RT45 sequence per seed, p1, count."""
+    return ["## The lattices side by side", "",
+            "Lattices " + ", ".join(f"`{m.lattice}`" for m in ms) + " (`-var lattice` of every deck, "
+            "examples/common/lattice.lmp; microstructure parameters in tools/woodspec/lattices.py); "
+            "each column comes from the runs of its lattice only.", "",
+            *moduli_side_by_side(ms), *observations_side_by_side(ms), *zigzag_seed_table(ms),
+            *calibration_side_by_side(ms), *reproduction_count(ms)]
 
 
 if __name__ == "__main__":

@@ -217,14 +217,14 @@ def test_calibration_section_states_the_rules():
 def test_plan_runs_table():
     ex = REPO / "nowhere"
     full = validate.plan_runs(validate.parse_args(["--seeds", "1", "2", "3"]), ex)
-    groups = [g for g, *_ in full]
+    groups = [g for _, g, *_ in full]
     assert groups[:6] == ["large"] * 3 + ["inward_large"] * 3           # the long runs first
     count = {g: groups.count(g) for g in validate.GROUPS}
     assert count == dict(large=3, inward_large=3, inward=3, rt45_p1=6, tension=9, other=5, sweep=28)
-    assert len({(g, k) for g, k, *_ in full}) == len(full)
+    assert len({(g, k) for _, g, k, *_ in full}) == len(full)
     # every run has its own arguments, so its own directory
     assert len({args[1:] for *_, args in full}) == len(full)
     short = validate.plan_runs(validate.parse_args(["--seeds", "1", "2", "3", "--skip-calibration", "--skip-large",
                                                     "--skip-moduli", "--skip-nail"]), ex)
     assert len(full) - len(short) == 34 + 6 + 5                          # --skip-calibration's help: 34 runs
-    assert {g for g, *_ in short} == {"inward", "tension"}
+    assert {g for _, g, *_ in short} == {"inward", "tension"}
