@@ -299,7 +299,10 @@ def tension_result(d, cfg, size="default", stem=None, tag=""):
     pk = summary.peak(ld)
     cr = crack_metrics.read_cracks(d / "out" / "cracks.final.dump")
     ring = meta["ring_tangent_angle_deg"]
+    lat = meta["lattice"]
     m = crack_metrics.metrics(cr, ring)
+    m["r_wall_deg"] = lat.get("inclined_angle_deg") or [lat["theta_deg"]] * 2
+    m["graded_cells"] = lat.get("cell_shape") == "graded"
     m.update(crack_metrics.wall_families(cr, d / f"{spec}.data", ring))
     m.update(crack_metrics.thick_wall_shares(cr, d / f"{spec}.data", meta))
     m["phases"] = crack_metrics.growth_phases(cr, ring)
@@ -556,7 +559,8 @@ def intro_section(seeds):
             "(0.85 on the default RT45 specimen): the drag of the moving nodes, which raised their peaks.",
             "Every number below comes from the runs of this script; the default decks and parameters",
             "are those of `examples/common/tension.lmp` (Weibull m = 6, eps0 = 0.0055, p2 = 2,",
-            "p1 = see the deck, peel area = mean wall cross-section, default 2.4 x 1.2 mm specimens).", ""]
+            "p1 of the lattice in `examples/common/lattice.lmp`, peel area = mean wall cross-section,",
+            "default 2.4 x 1.2 mm specimens).", ""]
 
 
 def moduli_section(moduli_dir):
@@ -634,9 +638,19 @@ def tension_section(results, means, tag=""):
     return L
 
 
+def r_wall_angle(results):
+    """The angle of the r walls from R as the report states it (the specimens' metadata:
+    one theta for the regular cell, the range of the ring-graded cell's inclined walls)."""
+    a = [r["r_wall_deg"] for rs in results.values() for r in rs.values() if "r_wall_deg" in r]
+    if not a:
+        return "12°"
+    lo, hi = min(x[0] for x in a), max(x[1] for x in a)
+    return f"{lo:.0f}°" if round(lo) == round(hi) else f"{lo:.0f}-{hi:.0f}°"
+
+
 def wall_family_section(results):
     L = ["", "Broken walls by wall family and mechanism, summed over the seeds (t walls: the h walls",
-         "along the ring tangent T; r walls: the l walls, 12° from R). Peeling is the mechanism",
+         f"along the ring tangent T; r walls: the l walls, {r_wall_angle(results)} from R). Peeling is the mechanism",
          "the paper finds for tension along T; it acts mostly on t walls pulled along their axis.", "",
          "| config | t walls: ruptures | t walls: peels | r walls: ruptures | r walls: peels |",
          "|---|---|---|---|---|"]
@@ -806,9 +820,10 @@ def latewood_text(groups):
               "thickness; the rupture thresholds are strains and rotations, which the stiff latewood walls reach",
               "last. The radial segments of the RT45 cracks grow by peeling t walls, so the latewood does not",
               "stop them at the early/latewood transition; the deflection along the transition that the paper",
-              "observes would need latewood that resists peeling. The model thickens the latewood walls only;",
-              "the flatter latewood cells of the paper's Fig. 2 (cell aspect ratio across the ring) are not",
-              "part of it."]
+              "observes would need latewood that resists peeling."]
+        if not any(r.get("graded_cells") for _, rs in groups for r in rs):
+            L += ["The model thickens the latewood walls only; the flatter latewood cells of the paper's Fig. 2",
+                  "(cell aspect ratio across the ring) are not part of it (`-var lattice spruce` has them)."]
     else:
         L += ["Peeling does not concentrate in the latewood in these runs."]
     return L + [""]
