@@ -257,9 +257,9 @@ def calibration_pick(res):
     return max(ok) if ok else None
 
 
-def calibration_text(res, pick, nseeds, dp=None):
-    """What the sweep says about the decks' p1 dp[0] (the text follows the numbers)."""
-    dp = dp or deck_p()
+def calibration_text(res, pick, nseeds, lattice="paper"):
+    """What the sweep says about the decks' p1 of the lattice (the text follows the numbers)."""
+    dp = deck_p(lattice)
     def m(c, p1, k):
         return seed_mean(res[(c, (p1, 2.0))], k)
     first = [(p[0], res[("tr", p)][0].get("peel_share", np.nan)) for p in CAL_ALL_SEEDS]
@@ -273,9 +273,9 @@ def calibration_text(res, pick, nseeds, dp=None):
               f"in between were not run on RT and TR, so the rule's own value lies between {pick / 1e3:g} and {above[0] / 1e3:g} MPa."])
     if pick == dp[0]:
         return [f"On the means of the {nseeds} seeds the rule picks p1 = {pick / 1e3:g} MPa, the decks' value.", *bound,
-                f"For the first seed alone the TR peel share is {mono}monotonic in p1 ({first_txt}); "
-                "the decks' former 3.5 MPa was",
-                "chosen on that seed, before this sweep ran every seed.", ""]
+                f"For the first seed alone the TR peel share is {mono}monotonic in p1 ({first_txt})"
+                + ("; the decks' former 3.5 MPa was" if lattice == "paper" else "."),
+                *(["chosen on that seed, before this sweep ran every seed."] if lattice == "paper" else []), ""]
     said = (f"the rule picks p1 = {pick / 1e3:g} MPa" if pick else "no p1 of the sweep meets the rule")
     vals = [dp[0]] + ([pick] if pick else [])
     return [f"On the means of the {nseeds} seeds {said}; the decks use {dp[0] / 1e3:g} MPa. For",
@@ -530,7 +530,7 @@ def report(ms):
 def lattice_sections(m):
     """The sections of one lattice's runs."""
     means = seed_means(m.results)
-    return [*moduli_section(m.moduli), *calibration_section(m.sweep, len(m.seeds), m.p),
+    return [*moduli_section(m.moduli), *calibration_section(m.sweep, len(m.seeds), m.lattice),
             *tension_section(m.results, means, m.tag), *wall_family_section(m.results),
             *latewood_text(latewood_groups(m)), *config_sections(m), *nail_section(m.nail, m.seeds, m.tag),
             *summary_section(m, means), *peak_section(means)]
@@ -579,9 +579,9 @@ def moduli_section(moduli_dir):
             *(moduli_dir / "out" / "moduli.md").read_text().splitlines(), ""]
 
 
-def calibration_section(sweep, nseeds, dp=None):
-    """The p1 calibration: the rule, the sweep table and what it says; sweep = Measured.sweep,
-    dp = the decks' (p1, p2) of its lattice."""
+def calibration_section(sweep, nseeds, lattice="paper"):
+    """The p1 calibration: the rule, the sweep table and what it says; sweep = Measured.sweep
+    of the lattice's runs."""
     tr_peels, rt_ruptures, rt_rings = (RULE[n] for n in CALIBRATION_RULES)
     L = ["## Calibration of the debonding stress p1", "",
          "All ruptures in all three configurations are bending failures (at failure the tension",
@@ -599,8 +599,8 @@ def calibration_section(sweep, nseeds, dp=None):
     if sweep is None:
         return L + ["(Sweep left out: --skip-calibration.)", ""]
     return L + ["Sweep on RT and TR (runs of this script; mean ± standard deviation over the seeds run;",
-                "bold: the decks' defaults):", "", *calibration_table(sweep, dp), "",
-                *calibration_text(sweep, calibration_pick(sweep), nseeds, dp)]
+                "bold: the decks' defaults):", "", *calibration_table(sweep, deck_p(lattice)), "",
+                *calibration_text(sweep, calibration_pick(sweep), nseeds, lattice)]
 
 
 # columns of the notched tension table: measure -> format

@@ -208,3 +208,22 @@ def test_paper_alone_keeps_the_single_lattice_report(two):
     assert "## Summary: the paper's observations and the measured numbers" in lines
     assert "![rt cracks](validation/rt_cracks.png)" in lines
     assert not math.isnan(validate.seed_means(paper.results)["rt"]["peak_MPa"])
+
+
+def test_lattice_texts_follow_the_lattice(two):
+    paper, spruce = two
+    # the history of the paper decks' p1 is said of the paper lattice only
+    for lat in ("paper", "spruce"):
+        p1 = validate.deck_p(lat)[0]
+        res = _sweep(p1)
+        assert validate.calibration_pick(res) == p1
+        text = " ".join(validate.calibration_text(res, p1, 2, lat))
+        assert "the rule picks p1 = " + f"{p1 / 1e3:g} MPa, the decks' value." in text
+        assert ("former 3.5 MPa" in text) == (lat == "paper")
+    # the r-wall angle from the specimens' metadata: one theta, or the graded cell's range
+    for m, ang in ((paper, [12.0, 12.0]), (spruce, [13.9, 35.3])):
+        for rs in m.results.values():
+            for r in rs.values():
+                r["r_wall_deg"] = ang
+    assert "r walls: the l walls, 12° from R" in " ".join(validate.wall_family_section(paper.results))
+    assert "r walls: the l walls, 14-35° from R" in " ".join(validate.wall_family_section(spruce.results))
