@@ -18,6 +18,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from .lammps_io import read_data
+from .nested_dissection import dof_order, node_order
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from beamref.frame import _global_stiffness_many  # noqa: E402  (the independent element, vectorised)
@@ -29,9 +30,11 @@ def beams(data, meta):
     at = data["atoms"]
     row = np.full(int(at[:, 0].max()) + 1, -1, dtype=np.int64)
     row[at[:, 0].astype(np.int64)] = np.arange(len(at))
-    coeff = {int(r[0]): r[1:] for r in data["bond_coeffs"]}
+    bc = data["bond_coeffs"]
+    coeff = np.full((int(bc[:, 0].max()) + 1, bc.shape[1] - 1), np.nan)
+    coeff[bc[:, 0].astype(np.int64)] = bc[:, 1:]
     b = data.get("bonds", np.zeros((0, 4), np.int64))
-    i, j, types = row[b[:, 2]], row[b[:, 3]], list(b[:, 1])
+    i, j, types = row[b[:, 2]], row[b[:, 3]], [b[:, 1]]
     lp = meta["loading_points"]
     ties = lp.get("ties", {})
     if ties.get("grips") == "fix":
@@ -41,16 +44,19 @@ def beams(data, meta):
             nodes = np.flatnonzero(mol == ties[f"molecule_{side}"])
             i = np.concatenate([i, nodes])
             j = np.concatenate([j, np.full(len(nodes), row[lp[f"{side}_id"]])])
-            types += [t] * len(nodes)
-    c = np.array([coeff[int(t)] for t in types])
+            types.append(np.full(len(nodes), t))
+    c = coeff[np.concatenate(types).astype(np.int64)]
+    if np.isnan(c).any():
+        raise ValueError("a beam of a bond type without Bond Coeffs")
     G = c[:, 3] if c.shape[1] > 3 else 0.5 * c[:, 0]
     return i, j, c[:, 0], G, c[:, 1], c[:, 2]
 
 
-def stiffness(data, meta):
-    """Global sparse stiffness (3n x 3n, DOFs x, y, theta per atom row)."""
+def stiffness(data, meta, bm=None):
+    """Global sparse stiffness (3n x 3n, DOFs x, y, theta per atom row) of the beams
+    ``bm`` (default: beams(data, meta))."""
     pos = data["atoms"][:, 5:7]
-    i, j, E, G, w, depth = beams(data, meta)
+    i, j, E, G, w, depth = beams(data, meta) if bm is None else bm
     Ke = _global_stiffness_many(E, G, w, depth, pos[j] - pos[i])
     dof = np.concatenate([3 * i[:, None] + np.arange(3), 3 * j[:, None] + np.arange(3)], axis=1)
     rows = np.repeat(dof, 6, axis=1).ravel()
@@ -59,13 +65,45 @@ def stiffness(data, meta):
     return sp.csr_matrix((Ke.ravel(), (rows, cols)), shape=(n, n))
 
 
+def spd_solver(K, free, order, rtol=1e-12):
+    """x = solve(b) for K[free][:, free] x = b (symmetric positive definite), factorised
+    once in the elimination ``order`` (of all unknowns; the fixed ones are skipped):
+    SuperLU without pivoting (an SPD matrix needs none) in that order as given, plus one
+    step of iterative refinement. The normwise backward error
+    |b - A x| / (|A| |x| + |b|) (max norms) of the result must be <= ``rtol``: round-off
+    leaves ~1e-16; a matrix that is not SPD (no pivoting) leaves far more, and raises."""
+    pos = np.full(K.shape[0], -1)
+    pos[free] = np.arange(len(free))
+    p = pos[order]
+    p = p[p >= 0]
+    A = K[free[p]][:, free[p]].tocsc()
+    lu = spla.splu(A, permc_spec="NATURAL", diag_pivot_thresh=0.0, relax=3, panel_size=20,
+                   options=dict(SymmetricMode=True))
+
+    anorm = abs(A).sum(axis=1).max()
+
+    def solve(b):
+        bp = b[p]
+        y = lu.solve(bp)
+        y += lu.solve(bp - A @ y)
+        eta = np.abs(bp - A @ y).max() / (anorm * np.abs(y).max() + np.abs(bp).max())
+        if not eta <= rtol:
+            raise ValueError(f"elastic solve: backward error {eta:.3g} > {rtol:g} "
+                             "(the stiffness is singular or not positive definite)")
+        x = np.empty(len(free))
+        x[p] = y
+        return x
+    return solve
+
+
 def unit_pull(data, meta, damp=(0.0, 0.0)):
     """Per atom row (ux, uy, theta) for a unit pull of the right loading point; the
     offset of a steady pull at unit velocity under fix gear's drag on the lattice nodes
     (atom type 1; force -damp[0] v, torque -damp[1] omega, with v, omega = the unit field:
     the static response to that load with the supports held); and the pull force (the
     reaction on the right loading point, x) per unit displacement and per unit velocity."""
-    K = stiffness(data, meta)
+    bm = beams(data, meta)
+    K = stiffness(data, meta, bm)
     at = data["atoms"]
     lp = meta["loading_points"]
     rid = {int(a): r for r, a in enumerate(at[:, 0])}
@@ -78,11 +116,11 @@ def unit_pull(data, meta, damp=(0.0, 0.0)):
     deg = np.asarray(abs(K).sum(axis=1)).ravel()
     if np.any(deg[free] == 0.0):
         raise ValueError("atoms without beams: the stiffness is singular")
-    lu = spla.splu(K[free][:, free].tocsc())
-    u[free] = lu.solve(-K[free] @ u)
+    solve = spd_solver(K, free, dof_order(node_order(at[:, 5:7], bm[0], bm[1])))
+    u[free] = solve(-K[free] @ u)
     drag = -(u.reshape(-1, 3) * np.array([damp[0], damp[0], damp[1]])) * (at[:, 2] == 1)[:, None]
     d = np.zeros(n)
-    d[free] = lu.solve(drag.ravel()[free])
+    d[free] = solve(drag.ravel()[free])
     return u.reshape(-1, 3), d.reshape(-1, 3), float((K @ u)[3 * right]), float((K @ d)[3 * right])
 
 
