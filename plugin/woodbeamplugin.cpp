@@ -1,6 +1,6 @@
 // WOODBEAM as a LAMMPS plugin: `plugin load woodbeamplugin.so` registers the
 // same styles that a LAMMPS built with the WOODBEAM package has built in, except
-// dump beam: neither LAMMPS 4Feb2025 nor 4Jul2026 loads dump styles from plugins
+// dump beam and dump custom/fast: neither LAMMPS 4Feb2025 nor 4Jul2026 loads dump styles from plugins
 // (their PLUGIN/plugin.cpp knows pair ... command, and 4Jul2026 run and min, no dump).
 #include "lammpsplugin.h"
 #include "version.h"

@@ -17,6 +17,7 @@
 #include "dump_beam.h"
 
 #include "beam_output.h"
+#include "text_format.h"
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -28,6 +29,7 @@
 #include "update.h"
 #include "woodbeam_compat.h"
 
+#include <algorithm>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -119,6 +121,7 @@ DumpBeam::DumpBeam(LAMMPS *lmp, int narg, char **arg) : Dump(lmp, narg, arg), la
   for (int i = 0; i < size_one; i++) format_column_user[i] = nullptr;
   keyword_user.resize(size_one);
   vformat.resize(size_one);
+  vfast.resize(size_one);
   buffer_allow = 1;
   buffer_flag = 1;
 }
@@ -159,6 +162,7 @@ void DumpBeam::init_style()
     else vformat[i] = words[i];
     if (kind[i] == TAG) vformat[i] = tagint_format(vformat[i]);
     vformat[i] += " ";
+    vfast[i] = WoodBeam::text_format(vformat[i].c_str(), kind[i] != FLOAT);
   }
 
   domain->boundary_string(boundstr);
@@ -279,41 +283,60 @@ int DumpBeam::rows(bool fill)
    text output: one line per beam (buffer yes: the lines of all ranks as one string)
 ------------------------------------------------------------------------- */
 
+// one row of text at p (room until end, at least size_one * ONEFIELD + 1 chars): the
+// default formats by text_format.h, any other by snprintf (cut at end, as dump local's
+// text); returns the end of the row
+char *DumpBeam::put_row(char *p, char *end, const double *row) const
+{
+  for (int j = 0; j < size_one; j++) {
+    const char *f = vformat[j].c_str();
+    int k;
+    if (vfast[j] == WoodBeam::TEXT_G) {
+      p = WoodBeam::put_g(p, row[j]);
+      continue;
+    } else if (vfast[j] == WoodBeam::TEXT_D) {
+      p = WoodBeam::put_d(p, static_cast<long long>(row[j]));
+      continue;
+    } else if (kind[j] == TAG) k = snprintf(p, end - p, f, static_cast<tagint>(row[j]));
+    else if (kind[j] == INT) k = snprintf(p, end - p, f, static_cast<int>(row[j]));
+    else k = snprintf(p, end - p, f, row[j]);
+    p += std::max(0, std::min<int>(k, end - p - 2));
+  }
+  *p++ = '\n';
+  return p;
+}
+
 int DumpBeam::convert_string(int n, double *mybuf)
 {
-  int offset = 0, m = 0;
+  int offset = 0;
   for (int i = 0; i < n; i++) {
-    if (offset + size_one * ONEFIELD > maxsbuf) {
+    if (offset + size_one * ONEFIELD + 1 > maxsbuf) {
       if ((bigint) maxsbuf + DELTA > MAXSMALLINT) return -1;
       maxsbuf += DELTA;
       memory->grow(sbuf, maxsbuf, "dump:sbuf");
     }
-    for (int j = 0; j < size_one; j++, m++) {
-      const int room = maxsbuf - offset;
-      const char *f = vformat[j].c_str();
-      if (kind[j] == TAG) offset += snprintf(&sbuf[offset], room, f, static_cast<tagint>(mybuf[m]));
-      else if (kind[j] == INT) offset += snprintf(&sbuf[offset], room, f, static_cast<int>(mybuf[m]));
-      else offset += snprintf(&sbuf[offset], room, f, mybuf[m]);
-    }
-    offset += snprintf(&sbuf[offset], maxsbuf - offset, "\n");
+    offset = put_row(&sbuf[offset], sbuf + maxsbuf, mybuf + (bigint) i * size_one) - sbuf;
   }
   return offset;
 }
 
+// buffer yes: the text of convert_string; buffer no: the rows formatted through a
+// small block of text (no snapshot-sized string)
 void DumpBeam::write_data(int n, double *mybuf)
 {
   if (buffer_flag == 1) {
     if (mybuf) fwrite(mybuf, sizeof(char), n, fp);
     return;
   }
-  int m = 0;
+  constexpr int BLOCK = 1 << 16;
+  std::vector<char> text(BLOCK + size_one * ONEFIELD + 1);
+  char *p = text.data();
   for (int i = 0; i < n; i++) {
-    for (int j = 0; j < size_one; j++, m++) {
-      const char *f = vformat[j].c_str();
-      if (kind[j] == TAG) fprintf(fp, f, static_cast<tagint>(mybuf[m]));
-      else if (kind[j] == INT) fprintf(fp, f, static_cast<int>(mybuf[m]));
-      else fprintf(fp, f, mybuf[m]);
+    p = put_row(p, text.data() + text.size(), mybuf + (bigint) i * size_one);
+    if (p - text.data() >= BLOCK) {
+      fwrite(text.data(), 1, p - text.data(), fp);
+      p = text.data();
     }
-    fprintf(fp, "\n");
   }
+  fwrite(text.data(), 1, p - text.data(), fp);
 }

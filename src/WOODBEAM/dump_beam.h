@@ -45,8 +45,10 @@ class DumpBeam : public Dump {
   std::vector<int> source;
   std::vector<Kind> kind;
   std::vector<std::string> vformat;    // per-column format (with a trailing space)
+  std::vector<int> vfast;              // per column: WoodBeam::TextFormat of vformat
   std::string columns_default, columns, label;
   int rows(bool fill);
+  char *put_row(char *p, char *end, const double *row) const;
 };
 
 }    // namespace LAMMPS_NS
