@@ -25,11 +25,12 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "input.h"
 #include "memory.h"
 #include "update.h"
+#include "variable.h"
 #include "woodbeam_compat.h"
 
-#include <algorithm>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -223,8 +224,11 @@ void DumpBeam::write_header(bigint ndump)
   utils::print(fp, "ITEM: {} {}\n", label, columns);
 }
 
+// a frame that dump_modify skip drops has no rows to count (Dump::write tests the skip
+// variable after count(), which for dump custom invokes computes; dump beam has none)
 int DumpBeam::count()
 {
+  if (skipflag && input->variable->compute_equal(skipindex) != 0.0) return 0;
   return rows(false);
 }
 
@@ -283,24 +287,14 @@ int DumpBeam::rows(bool fill)
    text output: one line per beam (buffer yes: the lines of all ranks as one string)
 ------------------------------------------------------------------------- */
 
-// one row of text at p (room until end, at least size_one * ONEFIELD + 1 chars): the
-// default formats by text_format.h, any other by snprintf (cut at end, as dump local's
-// text); returns the end of the row
+// one row of text at p (room until end, at least size_one * ONEFIELD + 1 chars); returns its end
 char *DumpBeam::put_row(char *p, char *end, const double *row) const
 {
   for (int j = 0; j < size_one; j++) {
     const char *f = vformat[j].c_str();
-    int k;
-    if (vfast[j] == WoodBeam::TEXT_G) {
-      p = WoodBeam::put_g(p, row[j]);
-      continue;
-    } else if (vfast[j] == WoodBeam::TEXT_D) {
-      p = WoodBeam::put_d(p, static_cast<long long>(row[j]));
-      continue;
-    } else if (kind[j] == TAG) k = snprintf(p, end - p, f, static_cast<tagint>(row[j]));
-    else if (kind[j] == INT) k = snprintf(p, end - p, f, static_cast<int>(row[j]));
-    else k = snprintf(p, end - p, f, row[j]);
-    p += std::max(0, std::min<int>(k, end - p - 2));
+    if (kind[j] == TAG) p = WoodBeam::put_field(p, end, vfast[j], f, static_cast<tagint>(row[j]));
+    else if (kind[j] == INT) p = WoodBeam::put_field(p, end, vfast[j], f, static_cast<int>(row[j]));
+    else p = WoodBeam::put_field(p, end, vfast[j], f, row[j]);
   }
   *p++ = '\n';
   return p;
@@ -308,35 +302,23 @@ char *DumpBeam::put_row(char *p, char *end, const double *row) const
 
 int DumpBeam::convert_string(int n, double *mybuf)
 {
-  int offset = 0;
-  for (int i = 0; i < n; i++) {
-    if (offset + size_one * ONEFIELD + 1 > maxsbuf) {
-      if ((bigint) maxsbuf + DELTA > MAXSMALLINT) return -1;
-      maxsbuf += DELTA;
-      memory->grow(sbuf, maxsbuf, "dump:sbuf");
-    }
-    offset = put_row(&sbuf[offset], sbuf + maxsbuf, mybuf + (bigint) i * size_one) - sbuf;
-  }
-  return offset;
+  auto grow = [this](long need) {
+    if (need + DELTA > MAXSMALLINT) return false;
+    maxsbuf = (int) need + DELTA;
+    memory->grow(sbuf, maxsbuf, "dump:sbuf");
+    return true;
+  };
+  auto row = [this, mybuf](char *p, char *end, int i) { return put_row(p, end, mybuf + (bigint) i * size_one); };
+  return (int) WoodBeam::text_rows(n, size_one * ONEFIELD + 1, sbuf, maxsbuf, grow, row);
 }
 
-// buffer yes: the text of convert_string; buffer no: the rows formatted through a
-// small block of text (no snapshot-sized string)
+// buffer yes: the text of convert_string; buffer no: the rows through a small block
 void DumpBeam::write_data(int n, double *mybuf)
 {
   if (buffer_flag == 1) {
     if (mybuf) fwrite(mybuf, sizeof(char), n, fp);
     return;
   }
-  constexpr int BLOCK = 1 << 16;
-  std::vector<char> text(BLOCK + size_one * ONEFIELD + 1);
-  char *p = text.data();
-  for (int i = 0; i < n; i++) {
-    p = put_row(p, text.data() + text.size(), mybuf + (bigint) i * size_one);
-    if (p - text.data() >= BLOCK) {
-      fwrite(text.data(), 1, p - text.data(), fp);
-      p = text.data();
-    }
-  }
-  fwrite(text.data(), 1, p - text.data(), fp);
+  WoodBeam::write_rows(fp, n, size_one * ONEFIELD + 1,
+                       [this, mybuf](char *p, char *end, int i) { return put_row(p, end, mybuf + (bigint) i * size_one); });
 }

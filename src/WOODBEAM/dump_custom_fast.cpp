@@ -10,10 +10,11 @@
 
 #include "dump_custom_fast.h"
 
+#include "input.h"
 #include "memory.h"
 #include "text_format.h"
+#include "variable.h"
 
-#include <algorithm>
 #include <cstdio>
 
 using namespace LAMMPS_NS;
@@ -37,21 +38,26 @@ void DumpCustomFast::init_style()
   }
 }
 
+// a frame that dump_modify skip drops: no rows to select (Dump::write tests the skip
+// variable after count(), because dump custom's count() invokes computes, evaluates
+// atom-style variables and updates threshold LAST values; with none of these the
+// skipped frame does not depend on count())
+int DumpCustomFast::count()
+{
+  if (skipflag && ncompute == 0 && nvariable == 0 && nthreshlast == 0 &&
+      input->variable->compute_equal(skipindex) != 0.0)
+    return 0;
+  return DumpCustom::count();
+}
+
 // one row at p (room until end, at least nfield * ONEFIELD + 1 chars); returns its end
 char *DumpCustomFast::put_row(char *p, char *end, const double *row) const
 {
   for (int j = 0; j < nfield; j++) {
-    int k;
-    if (vfast[j] == WoodBeam::TEXT_G) {
-      p = WoodBeam::put_g(p, row[j]);
-      continue;
-    } else if (vfast[j] == WoodBeam::TEXT_D) {
-      p = WoodBeam::put_d(p, static_cast<long long>(row[j]));
-      continue;
-    } else if (vtype[j] == Dump::INT) k = snprintf(p, end - p, vformat[j], static_cast<int>(row[j]));
-    else if (vtype[j] == Dump::BIGINT) k = snprintf(p, end - p, vformat[j], static_cast<bigint>(row[j]));
-    else k = snprintf(p, end - p, vformat[j], row[j]);
-    p += std::max(0, std::min<int>(k, end - p - 2));
+    if (vtype[j] == Dump::INT) p = WoodBeam::put_field(p, end, vfast[j], vformat[j], static_cast<int>(row[j]));
+    else if (vtype[j] == Dump::BIGINT)
+      p = WoodBeam::put_field(p, end, vfast[j], vformat[j], static_cast<bigint>(row[j]));
+    else p = WoodBeam::put_field(p, end, vfast[j], vformat[j], row[j]);
   }
   *p++ = '\n';
   return p;
@@ -60,34 +66,23 @@ char *DumpCustomFast::put_row(char *p, char *end, const double *row) const
 int DumpCustomFast::convert_string(int n, double *mybuf)
 {
   if (text_columns) return DumpCustom::convert_string(n, mybuf);
-  int offset = 0;
-  for (int i = 0; i < n; i++) {
-    if (offset + nfield * ONEFIELD + 1 > maxsbuf) {
-      if ((bigint) maxsbuf + DELTA > MAXSMALLINT) return -1;
-      maxsbuf += DELTA;
-      memory->grow(sbuf, maxsbuf, "dump:sbuf");
-    }
-    offset = put_row(&sbuf[offset], sbuf + maxsbuf, mybuf + (bigint) i * size_one) - sbuf;
-  }
-  return offset;
+  auto grow = [this](long need) {
+    if (need + DELTA > MAXSMALLINT) return false;
+    maxsbuf = (int) need + DELTA;
+    memory->grow(sbuf, maxsbuf, "dump:sbuf");
+    return true;
+  };
+  auto row = [this, mybuf](char *p, char *end, int i) { return put_row(p, end, mybuf + (bigint) i * size_one); };
+  return (int) WoodBeam::text_rows(n, nfield * ONEFIELD + 1, sbuf, maxsbuf, grow, row);
 }
 
-// buffer no: the rows formatted through a small block of text (no snapshot-sized string)
+// buffer no: the rows through a small block of text (no snapshot-sized string)
 void DumpCustomFast::write_data(int n, double *mybuf)
 {
   if (binary || buffer_flag == 1 || text_columns) {
     DumpCustom::write_data(n, mybuf);
     return;
   }
-  constexpr int BLOCK = 1 << 16;
-  std::vector<char> text(BLOCK + nfield * ONEFIELD + 1);
-  char *p = text.data();
-  for (int i = 0; i < n; i++) {
-    p = put_row(p, text.data() + text.size(), mybuf + (bigint) i * size_one);
-    if (p - text.data() >= BLOCK) {
-      fwrite(text.data(), 1, p - text.data(), fp);
-      p = text.data();
-    }
-  }
-  fwrite(text.data(), 1, p - text.data(), fp);
+  WoodBeam::write_rows(fp, n, nfield * ONEFIELD + 1,
+                       [this, mybuf](char *p, char *end, int i) { return put_row(p, end, mybuf + (bigint) i * size_one); });
 }

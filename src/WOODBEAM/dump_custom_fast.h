@@ -26,6 +26,7 @@ class DumpCustomFast : public DumpCustom {
 
  protected:
   void init_style() override;
+  int count() override;
   int convert_string(int, double *) override;
   void write_data(int, double *) override;
 

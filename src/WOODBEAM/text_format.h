@@ -53,6 +53,49 @@ inline char *put_d(char *p, long long v)
   return e + 1;
 }
 
+// a column value at p (room until end): the fast text for TEXT_G / TEXT_D, else
+// snprintf of fmt (cut at end as snprintf cuts, one char left for the newline); the
+// value is v as type T (an integer type for integer columns, double else)
+template <class T> char *put_field(char *p, char *end, int fast, const char *fmt, T v)
+{
+  if (fast == TEXT_G) return put_g(p, static_cast<double>(v));
+  if (fast == TEXT_D) return put_d(p, static_cast<long long>(v));
+  const int k = snprintf(p, end - p, fmt, v);
+  const long room = static_cast<long>(end - p) - 2;
+  return p + (k < 0 ? 0 : (k < room ? k : (room > 0 ? room : 0)));
+}
+
+// n rows of text, row i by put_row(p, end, i) (-> the row's end; at most row_room
+// chars) into buf of size maxbuf, grown by grow(new size) (false: too large); the
+// length of the text, or -1 if it does not fit
+template <class PutRow, class Grow>
+long text_rows(int n, int row_room, char *&buf, int &maxbuf, Grow grow, PutRow put_row)
+{
+  long offset = 0;
+  for (int i = 0; i < n; i++) {
+    if (offset + row_room > maxbuf && !grow(offset + row_room)) return -1;
+    offset = put_row(buf + offset, buf + maxbuf, i) - buf;
+  }
+  return offset;
+}
+
+// n rows (as text_rows) written to fp through a block of 64 kB (no snapshot-sized text)
+template <class PutRow> void write_rows(FILE *fp, int n, int row_room, PutRow put_row)
+{
+  constexpr int BLOCK = 1 << 16;
+  char *text = new char[BLOCK + row_room];
+  char *p = text;
+  for (int i = 0; i < n; i++) {
+    p = put_row(p, text + BLOCK + row_room, i);
+    if (p - text >= BLOCK) {
+      fwrite(text, 1, p - text, fp);
+      p = text;
+    }
+  }
+  fwrite(text, 1, p - text, fp);
+  delete[] text;
+}
+
 }    // namespace WoodBeam
 
 #endif
