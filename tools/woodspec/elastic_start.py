@@ -86,7 +86,9 @@ def spd_solver(K, free, order, rtol=1e-12):
         bp = b[p]
         y = lu.solve(bp)
         y += lu.solve(bp - A @ y)
-        eta = np.abs(bp - A @ y).max() / (anorm * np.abs(y).max() + np.abs(bp).max())
+        r = np.abs(bp - A @ y).max()
+        scale = anorm * np.abs(y).max() + np.abs(bp).max()
+        eta = r / scale if scale > 0.0 else (0.0 if r == 0.0 else np.inf)     # b = 0: x = 0
         if not eta <= rtol:
             raise ValueError(f"elastic solve: backward error {eta:.3g} > {rtol:g} "
                              "(the stiffness is singular or not positive definite)")

@@ -146,7 +146,9 @@ def test_nested_dissection_solve_matches_superlu_default():
     order = node_order(pos, i, j)
     assert np.array_equal(np.sort(order), np.arange(len(pos)))
     b = np.random.default_rng(1).standard_normal(len(free))
-    x = spd_solver(K, free, dof_order(order))(b)
+    solve = spd_solver(K, free, dof_order(order))
+    x = solve(b)
+    assert not solve(np.zeros_like(b)).any()                # no load (no drag): no offset
     A = K[free][:, free].tocsc()
     ref = spla.spsolve(A, b)
     np.testing.assert_allclose(x, ref, rtol=0, atol=1e-10 * np.abs(ref).max())
