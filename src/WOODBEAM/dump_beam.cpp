@@ -302,14 +302,9 @@ char *DumpBeam::put_row(char *p, char *end, const double *row) const
 
 int DumpBeam::convert_string(int n, double *mybuf)
 {
-  auto grow = [this](long need) {
-    if (need + DELTA > MAXSMALLINT) return false;
-    maxsbuf = (int) need + DELTA;
-    memory->grow(sbuf, maxsbuf, "dump:sbuf");
-    return true;
-  };
+  auto resize = [this](int size) { memory->grow(sbuf, size, "dump:sbuf"); };
   auto row = [this, mybuf](char *p, char *end, int i) { return put_row(p, end, mybuf + (bigint) i * size_one); };
-  return (int) WoodBeam::text_rows(n, size_one * ONEFIELD + 1, sbuf, maxsbuf, grow, row);
+  return (int) WoodBeam::text_rows(n, size_one * ONEFIELD + 1, sbuf, maxsbuf, DELTA, MAXSMALLINT, resize, row);
 }
 
 // buffer yes: the text of convert_string; buffer no: the rows through a small block

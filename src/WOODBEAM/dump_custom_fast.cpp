@@ -66,14 +66,9 @@ char *DumpCustomFast::put_row(char *p, char *end, const double *row) const
 int DumpCustomFast::convert_string(int n, double *mybuf)
 {
   if (text_columns) return DumpCustom::convert_string(n, mybuf);
-  auto grow = [this](long need) {
-    if (need + DELTA > MAXSMALLINT) return false;
-    maxsbuf = (int) need + DELTA;
-    memory->grow(sbuf, maxsbuf, "dump:sbuf");
-    return true;
-  };
+  auto resize = [this](int size) { memory->grow(sbuf, size, "dump:sbuf"); };
   auto row = [this, mybuf](char *p, char *end, int i) { return put_row(p, end, mybuf + (bigint) i * size_one); };
-  return (int) WoodBeam::text_rows(n, nfield * ONEFIELD + 1, sbuf, maxsbuf, grow, row);
+  return (int) WoodBeam::text_rows(n, nfield * ONEFIELD + 1, sbuf, maxsbuf, DELTA, MAXSMALLINT, resize, row);
 }
 
 // buffer no: the rows through a small block of text (no snapshot-sized string)

@@ -66,14 +66,20 @@ template <class T> char *put_field(char *p, char *end, int fast, const char *fmt
 }
 
 // n rows of text, row i by put_row(p, end, i) (-> the row's end; at most row_room
-// chars) into buf of size maxbuf, grown by grow(new size) (false: too large); the
-// length of the text, or -1 if it does not fit
-template <class PutRow, class Grow>
-long text_rows(int n, int row_room, char *&buf, int &maxbuf, Grow grow, PutRow put_row)
+// chars) into buf of size maxbuf, grown by delta chars at a time through
+// resize(new size) (which reallocates buf) up to limit; the length of the text, or -1
+// if it would exceed limit
+template <class PutRow, class Resize>
+long text_rows(int n, int row_room, char *&buf, int &maxbuf, long delta, long limit, Resize resize,
+               PutRow put_row)
 {
   long offset = 0;
   for (int i = 0; i < n; i++) {
-    if (offset + row_room > maxbuf && !grow(offset + row_room)) return -1;
+    if (offset + row_room > maxbuf) {
+      if (offset + row_room + delta > limit) return -1;
+      maxbuf = static_cast<int>(offset + row_room + delta);
+      resize(maxbuf);
+    }
     offset = put_row(buf + offset, buf + maxbuf, i) - buf;
   }
   return offset;
