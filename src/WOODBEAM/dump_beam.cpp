@@ -17,6 +17,7 @@
 #include "dump_beam.h"
 
 #include "beam_output.h"
+#include "text_format.h"
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -24,8 +25,10 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "input.h"
 #include "memory.h"
 #include "update.h"
+#include "variable.h"
 #include "woodbeam_compat.h"
 
 #include <cstring>
@@ -119,6 +122,7 @@ DumpBeam::DumpBeam(LAMMPS *lmp, int narg, char **arg) : Dump(lmp, narg, arg), la
   for (int i = 0; i < size_one; i++) format_column_user[i] = nullptr;
   keyword_user.resize(size_one);
   vformat.resize(size_one);
+  vfast.resize(size_one);
   buffer_allow = 1;
   buffer_flag = 1;
 }
@@ -159,6 +163,7 @@ void DumpBeam::init_style()
     else vformat[i] = words[i];
     if (kind[i] == TAG) vformat[i] = tagint_format(vformat[i]);
     vformat[i] += " ";
+    vfast[i] = WoodBeam::text_format(vformat[i].c_str(), kind[i] != FLOAT);
   }
 
   domain->boundary_string(boundstr);
@@ -219,8 +224,11 @@ void DumpBeam::write_header(bigint ndump)
   utils::print(fp, "ITEM: {} {}\n", label, columns);
 }
 
+// a frame that dump_modify skip drops has no rows to count (Dump::write tests the skip
+// variable after count(), which for dump custom invokes computes; dump beam has none)
 int DumpBeam::count()
 {
+  if (skipflag && input->variable->compute_equal(skipindex) != 0.0) return 0;
   return rows(false);
 }
 
@@ -279,41 +287,33 @@ int DumpBeam::rows(bool fill)
    text output: one line per beam (buffer yes: the lines of all ranks as one string)
 ------------------------------------------------------------------------- */
 
-int DumpBeam::convert_string(int n, double *mybuf)
+// one row of text at p (room until end, at least size_one * ONEFIELD + 1 chars); returns its end
+char *DumpBeam::put_row(char *p, char *end, const double *row) const
 {
-  int offset = 0, m = 0;
-  for (int i = 0; i < n; i++) {
-    if (offset + size_one * ONEFIELD > maxsbuf) {
-      if ((bigint) maxsbuf + DELTA > MAXSMALLINT) return -1;
-      maxsbuf += DELTA;
-      memory->grow(sbuf, maxsbuf, "dump:sbuf");
-    }
-    for (int j = 0; j < size_one; j++, m++) {
-      const int room = maxsbuf - offset;
-      const char *f = vformat[j].c_str();
-      if (kind[j] == TAG) offset += snprintf(&sbuf[offset], room, f, static_cast<tagint>(mybuf[m]));
-      else if (kind[j] == INT) offset += snprintf(&sbuf[offset], room, f, static_cast<int>(mybuf[m]));
-      else offset += snprintf(&sbuf[offset], room, f, mybuf[m]);
-    }
-    offset += snprintf(&sbuf[offset], maxsbuf - offset, "\n");
+  for (int j = 0; j < size_one; j++) {
+    const char *f = vformat[j].c_str();
+    if (kind[j] == TAG) p = WoodBeam::put_field(p, end, vfast[j], f, static_cast<tagint>(row[j]));
+    else if (kind[j] == INT) p = WoodBeam::put_field(p, end, vfast[j], f, static_cast<int>(row[j]));
+    else p = WoodBeam::put_field(p, end, vfast[j], f, row[j]);
   }
-  return offset;
+  *p++ = '\n';
+  return p;
 }
 
+int DumpBeam::convert_string(int n, double *mybuf)
+{
+  auto resize = [this](int size) { memory->grow(sbuf, size, "dump:sbuf"); };
+  auto row = [this, mybuf](char *p, char *end, int i) { return put_row(p, end, mybuf + (bigint) i * size_one); };
+  return (int) WoodBeam::text_rows(n, size_one * ONEFIELD + 1, sbuf, maxsbuf, DELTA, MAXSMALLINT, resize, row);
+}
+
+// buffer yes: the text of convert_string; buffer no: the rows through a small block
 void DumpBeam::write_data(int n, double *mybuf)
 {
   if (buffer_flag == 1) {
     if (mybuf) fwrite(mybuf, sizeof(char), n, fp);
     return;
   }
-  int m = 0;
-  for (int i = 0; i < n; i++) {
-    for (int j = 0; j < size_one; j++, m++) {
-      const char *f = vformat[j].c_str();
-      if (kind[j] == TAG) fprintf(fp, f, static_cast<tagint>(mybuf[m]));
-      else if (kind[j] == INT) fprintf(fp, f, static_cast<int>(mybuf[m]));
-      else fprintf(fp, f, mybuf[m]);
-    }
-    fprintf(fp, "\n");
-  }
+  WoodBeam::write_rows(fp, n, size_one * ONEFIELD + 1,
+                       [this, mybuf](char *p, char *end, int i) { return put_row(p, end, mybuf + (bigint) i * size_one); });
 }
