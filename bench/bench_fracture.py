@@ -21,6 +21,7 @@ second call with more variants runs only the new ones (--fresh: run all again).
 import argparse
 import hashlib
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -40,13 +41,17 @@ from woodspec.events import ATOMS, MECH, PEEL, RUPTURE  # noqa: E402
 from woodspec.lammps_io import read_events  # noqa: E402
 
 COMMON = C.REPO / "examples" / "common"
-# the slow reference: 1/4 of the default pull rate (bench_fracture runs the default size;
-# the large deck's default is 0.04, its reference 0.01)
-REFERENCE = {"default": dict(protocol="constant", vel=0.025, dt=0.0008),
-             "large": dict(protocol="constant", vel=0.01, dt=0.0008)}
+# the slow references (variants below) per size: --reference NAME, default the first.
+# default size: constant at 1/4 of the default pull rate; large: the elastic start at 1/4
+# of the large deck's 0.04 (its pre-load ends below the first break; agrees with the
+# constant pull at 0.01 on seed 4711: bench/README.md), or that constant pull (712 000 steps)
+REFERENCES = {"default": {"constant": "const_v0.025_dt0.0008"},
+              "large": {"elastic": "elastic_c0.7_v0.01_dt0.0008", "constant": "const_v0.01_dt0.0008"}}
 # variants: name -> deck variables (over the deck's defaults; every one sets what it
 # varies, so that a change of the deck's defaults does not change a cached variant)
 VARIANTS = {
+    "const_v0.025_dt0.0008": dict(protocol="constant", vel=0.025, dt=0.0008),
+    "const_v0.01_dt0.0008": dict(protocol="constant", vel=0.01, dt=0.0008, nsteps_max=1000000),
     "const_v0.1_dt0.0004": dict(protocol="constant", vel=0.1, dt=0.0004),
     "const_v0.1_dt0.0008": dict(protocol="constant", vel=0.1, dt=0.0008),
     "const_v0.1_dt0.0016": dict(protocol="constant", vel=0.1, dt=0.0016),
@@ -76,9 +81,16 @@ VARIANTS = {
     # the elastic start with a slower damage phase (the rate of the damage phase sets the error)
     "elastic_c0.7_v0.05_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.05, dt=0.0008),
     "elastic_c0.7_v0.025_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.025, dt=0.0008),
+    # large size: the pre-load closer to the first break, the damage phase slower
+    "elastic_c0.7_v0.01_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.01, dt=0.0008),
+    "elastic_c0.7_v0.04_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.04, dt=0.0008),
+    "elastic_c0.9_v0.04_dt0.0008": dict(protocol="elastic", es_target=0.9, es_drag="yes", vel=0.04, dt=0.0008),
+    "elastic_c0.9_v0.03_dt0.0008": dict(protocol="elastic", es_target=0.9, es_drag="yes", vel=0.03, dt=0.0008),
+    "elastic_c0.9_v0.02_dt0.0008": dict(protocol="elastic", es_target=0.9, es_drag="yes", vel=0.02, dt=0.0008),
+    "elastic_c0.95_v0.02_dt0.0008": dict(protocol="elastic", es_target=0.95, es_drag="yes", vel=0.02, dt=0.0008),
 }
 # the variant that is the decks' default at this size (marked in the plot)
-DECK_DEFAULT = {"default": "const_v0.1_dt0.0008", "large": None}
+DECK_DEFAULT = {"default": "const_v0.1_dt0.0008", "large": "elastic_c0.7_v0.04_dt0.0008"}
 QUICK = ["const_v0.1_dt0.0016", "adapt_f2_r13_v0.05_dt0.0016"]
 
 
@@ -106,14 +118,22 @@ def broken_walls(ev):
     return {(int(a), int(b)): int(m) for (a, b), m in zip(ids, ev[:, MECH])}
 
 
+def case_key(deck, np_):
+    """The cache key of a run: its deck without the history hook, the rank count and the
+    text of every deck it includes (examples/common/*.lmp: a change of a default there
+    changes the run)."""
+    included = "".join(f"{f.name}\n{f.read_text()}" for f in sorted(COMMON.glob("*.lmp")))
+    text = deck.replace("variable hook_run index hookhistory\n", "") + f"np{np_}" + included
+    return hashlib.sha1(text.encode()).hexdigest()[:12]
+
+
 def run_case(preset, size, seed, var, np_=1, fresh=False):
     """Run (or read back) one case: peak, displacement at the peak, counts, broken set,
     steps, wall and loop time, the dt the deck printed."""
     # the decks' default grips (fix beam/grip; the specimen tool's default is tie bonds)
     data, _ = C.specimen(preset, f"{preset}_{size}", ["--size", size, "--grips", "fix"])
     deck = deck_text(preset, data.stem, seed, var)
-    # the key leaves out the history hook (runs made before it was added stay valid)
-    key = hashlib.sha1((deck.replace("variable hook_run index hookhistory\n", "") + f"np{np_}").encode()).hexdigest()[:12]
+    key = case_key(deck, np_)
     d = C.WORK / "fracture" / f"{preset}_{size}" / key
     res = d / "result.json"
     if res.exists() and not fresh:
@@ -127,7 +147,7 @@ def run_case(preset, size, seed, var, np_=1, fresh=False):
     (d / "hookhistory.lmp").write_text(HOOK)
     (d / "out").mkdir(exist_ok=True)
     cmd = ["nice"] + C.mpi_cmd(np_) + [C.find_lmp(), "-in", "in.bench", "-log", "log.lammps", "-screen", "none"]
-    t0 = time.time()
+    t0, load0 = time.time(), os.getloadavg()
     p = subprocess.run(cmd, cwd=d, env=C.mpi_env(), capture_output=True, text=True)
     wall = time.time() - t0
     log = (d / "log.lammps").read_text() if (d / "log.lammps").exists() else ""
@@ -139,7 +159,7 @@ def run_case(preset, size, seed, var, np_=1, fresh=False):
     steps = [int(x) for x in __import__("re").findall(r"Loop time of \S+ on \d+ procs for (\d+) steps", log)]
     r = dict(history_summary=history_summary(np.loadtxt(d / "out" / "history.txt", comments="#")),
              preset=preset, size=size, seed=seed, var={k: str(x) for k, x in var.items()}, np=np_,
-             wall_s=wall, loop_s=sum(loops), steps=sum(steps), walls=sorted([list(k) + [m] for k, m in walls.items()]),
+             wall_s=wall, loop_s=sum(loops), loadavg_start=load0, loadavg_end=os.getloadavg(), steps=sum(steps), walls=sorted([list(k) + [m] for k, m in walls.items()]),
              printed=[ln for ln in log.splitlines() if ln.startswith("WOODBEAM: pull protocol") or
                       ln.startswith("WOODBEAM: dt")], **peak(ld))
     res.write_text(json.dumps(r) + "\n")
@@ -240,6 +260,8 @@ def parse_args(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--presets", nargs="+", default=["rt", "tr"])
     ap.add_argument("--size", default="default", choices=["default", "large"])
+    ap.add_argument("--reference", help="the slow reference (a variant) of the size: "
+                    + "; ".join(f"{k}: {list(v)}" for k, v in REFERENCES.items()) + " (default: the first)")
     ap.add_argument("--seeds", nargs="+", type=int, default=[4711, 1234, 777])
     ap.add_argument("--variants", nargs="+", default=list(VARIANTS), help=f"of {list(VARIANTS)}")
     ap.add_argument("--np", type=int, default=1, dest="np_")
@@ -253,6 +275,11 @@ def parse_args(argv=None):
     unknown = set(a.variants) - set(VARIANTS)
     if unknown:
         ap.error(f"unknown variants {sorted(unknown)}; known: {list(VARIANTS)}")
+    refs = REFERENCES[a.size]
+    a.reference = a.reference or next(iter(refs))
+    if a.reference not in refs:
+        ap.error(f"--reference {a.reference}: the {a.size} size has {list(refs)}")
+    a.reference_variant = refs[a.reference]
     if a.quick:
         C.use_quick_results()
         a.presets, a.seeds, a.variants = ["rt"], a.seeds[:1], QUICK
@@ -261,7 +288,7 @@ def parse_args(argv=None):
 
 def run_all(a):
     """Every (preset, seed) reference and variant, a.jobs at once; slowest first."""
-    ref = REFERENCE[a.size]
+    ref = VARIANTS[a.reference_variant]
     cases = [] if a.no_reference else [(p, s, "reference", ref) for p in a.presets for s in a.seeds]
     cases += [(p, s, n, VARIANTS[n]) for p in a.presets for n in a.variants for s in a.seeds]
     out = {}
@@ -285,7 +312,7 @@ def main(argv=None):
     runs = run_all(a)
     if a.no_reference:
         return
-    result = dict(reference=REFERENCE[a.size], deck_default=DECK_DEFAULT[a.size], size=a.size, seeds=a.seeds, np=a.np_, jobs=a.jobs,
+    result = dict(reference=a.reference_variant, reference_vars=VARIANTS[a.reference_variant], deck_default=DECK_DEFAULT[a.size], size=a.size, seeds=a.seeds, np=a.np_, jobs=a.jobs,
                   variants={n: VARIANTS[n] for n in a.variants}, tests={},
                   note="wall_s: whole lmp process, `nice`, a.jobs runs at once on the shared machine")
     for p, by in runs.items():
