@@ -4,7 +4,8 @@
 Every protocol variant (pull protocol constant/adaptive, pull rate, dt, damping) runs the
 example deck (examples/common/tension.lmp with -var overrides, dumps off) for each seed;
 its wall time is set against its error relative to the slow reference of the same seed
-(protocol constant at 1/4 of the default pull rate, dt 0.0008): the errors in the peak
+(1/4 of the deck's pull rate, dt 0.0008; default size: the constant pull; large: the
+elastic start, or --reference constant; REFERENCES): the errors in the peak
 load and in the displacement at the peak (relative), the overlap of the broken-wall sets
 (Jaccard |A n B| / |A u B|) and the ruptures and peels (relative). Beside it the seed
 spread of the references: the standard deviation over the seeds (relative to the mean)
@@ -12,11 +13,13 @@ of the same quantities and the mean Jaccard between the broken sets of two seeds
 error below the spread is no difference. Pareto PNG per test with the decks' default
 marked, JSON in bench/results/bench_fracture.json (--quick: bench/results/quick/).
 
-    /usr/bin/python3 bench/bench_fracture.py [--presets rt tr] [--size default]
-        [--seeds 4711 1234 777] [--variants NAME ...] [--jobs 2] [--quick] [--list]
+    /usr/bin/python3 bench/bench_fracture.py [--presets rt tr] [--size default|large]
+        [--reference NAME] [--seeds 4711 1234 777] [--variants NAME ...] [--np 1]
+        [--jobs 2] [--quick] [--list]
 
-Runs are cached by their deck (WORK/fracture/<preset>_<size>/<hash>/result.json): a
-second call with more variants runs only the new ones (--fresh: run all again).
+Runs are cached by their deck and the included decks' text (WORK/fracture/<preset>_<size>/
+<hash>/result.json): a second call with more variants runs only the new ones (--fresh: run
+all again); a change of examples/common/*.lmp runs them again.
 """
 import argparse
 import hashlib
