@@ -121,6 +121,10 @@ def broken_walls(ev):
     return {(int(a), int(b)): int(m) for (a, b), m in zip(ids, ev[:, MECH])}
 
 
+def load_table(d, stem):
+    return np.genfromtxt(d / "out" / f"{stem}_load_displacement.csv", delimiter=",", names=True)
+
+
 def case_key(deck, np_):
     """The cache key of a run: its deck without the history hook, the rank count and the
     text of every deck it includes (examples/common/*.lmp: a change of a default there
@@ -140,7 +144,8 @@ def run_case(preset, size, seed, var, np_=1, fresh=False):
     d = C.WORK / "fracture" / f"{preset}_{size}" / key
     res = d / "result.json"
     if res.exists() and not fresh:
-        return json.loads(res.read_text())
+        # the peak from the kept table (its definition may have changed since the run)
+        return {**json.loads(res.read_text()), **peak(load_table(d, data.stem))}
     d.mkdir(parents=True, exist_ok=True)
     for ext in ("data", "json", "vars"):
         link = d / f"{data.stem}.{ext}"
@@ -156,7 +161,7 @@ def run_case(preset, size, seed, var, np_=1, fresh=False):
     log = (d / "log.lammps").read_text() if (d / "log.lammps").exists() else ""
     if p.returncode != 0 or "Loop time" not in log:
         raise RuntimeError(f"lmp failed in {d} (rc {p.returncode}):\n{p.stdout[-2000:]}\n{log[-2000:]}")
-    ld = np.genfromtxt(d / "out" / f"{data.stem}_load_displacement.csv", delimiter=",", names=True)
+    ld = load_table(d, data.stem)
     walls = broken_walls(read_events(d / "out" / "cracks.final.dump"))
     loops = [float(x) for x in __import__("re").findall(r"Loop time of (\S+) on", log)]
     steps = [int(x) for x in __import__("re").findall(r"Loop time of \S+ on \d+ procs for (\d+) steps", log)]

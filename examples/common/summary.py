@@ -35,9 +35,15 @@ def sig3(x):
 
 def peak(ld):
     """Peak of a tension load-displacement table (structured array of the CSV): the row of
-    the largest load_nN gives the peak load, nominal stress and displacement; the last row
-    the final counts of broken walls by mechanism."""
-    ip = int(np.argmax(ld["load_nN"]))
+    the largest load_nN from the first broken wall on (none broken: of all rows) gives the
+    peak load, nominal stress and displacement; the last row the final counts of broken
+    walls by mechanism. Before the first break the load only rises with the pull, except
+    for a start transient: the elastic start's first row is the linear pre-load, whose
+    load the corotational beams shed within a few hundred steps (5 % at criticality 0.7,
+    7 % at 0.95 on the paper-size RT), above the fracture peak from es_target ~0.95 on."""
+    broken = (ld["ruptures"] + ld["peels"]) > 0
+    load = np.where(broken, ld["load_nN"], -np.inf) if broken.any() else ld["load_nN"]
+    ip = int(np.argmax(load))
     return dict(peak_load_nN=float(ld["load_nN"][ip]), peak_stress_MPa=float(ld["stress_MPa"][ip]),
                 disp_at_peak_um=float(ld["disp_um"][ip]), ruptures_at_peak=int(ld["ruptures"][ip]),
                 peels_at_peak=int(ld["peels"][ip]), ruptures=int(ld["ruptures"][-1]), peels=int(ld["peels"][-1]))

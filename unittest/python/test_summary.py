@@ -5,6 +5,7 @@ import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from conftest import REPO
@@ -40,6 +41,23 @@ def _tension_dir(tmp_path):
                                   (100.0, "100")])
 def test_sig3(x, s):
     assert summary.sig3(x) == s
+
+
+def _ld(rows):
+    return np.array(rows, dtype=[(k, float) for k in TENSION_HEAD.split(",")])
+
+
+def test_peak_from_first_break():
+    """A start transient above the fracture peak (the elastic start's linear pre-load) is
+    not the peak: the largest load from the first broken wall on is; nothing broken: the
+    largest load of all rows."""
+    rows = [(5.0, 1.0e6, 0.33, 0, 0, 9.7e5), (5.1, 9.1e5, 0.30, 0, 0, 9.0e5),
+            (5.2, 9.6e5, 0.32, 3, 0, 9.5e5), (5.3, 9.7e5, 0.323, 50, 1, 9.6e5), (5.6, 1.0e4, 0.0, 900, 90, 0.0)]
+    pk = summary.peak(_ld(rows))
+    assert (pk["peak_load_nN"], pk["disp_at_peak_um"], pk["ruptures_at_peak"]) == (9.7e5, 5.3, 50)
+    assert (pk["ruptures"], pk["peels"]) == (900, 90)
+    pk = summary.peak(_ld([r[:3] + (0, 0) + r[5:] for r in rows]))
+    assert (pk["peak_load_nN"], pk["disp_at_peak_um"]) == (1.0e6, 5.0)
 
 
 def test_tension_summary(tmp_path):
