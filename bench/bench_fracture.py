@@ -49,7 +49,8 @@ COMMON = C.REPO / "examples" / "common"
 # of the large deck's 0.04 (its pre-load ends below the first break; agrees with the
 # constant pull at 0.01 on seed 4711: bench/README.md), or that constant pull (712 000 steps)
 REFERENCES = {"default": {"constant": "const_v0.025_dt0.0008"},
-              "large": {"elastic": "elastic_c0.7_v0.01_dt0.0008", "constant": "const_v0.01_dt0.0008"}}
+              "large": {"elastic": "elastic_c0.7_v0.01_dt0.0008", "elastic_c0.9": "elastic_c0.9_v0.01_dt0.0008",
+                        "constant": "const_v0.01_dt0.0008"}}
 # variants: name -> deck variables (over the deck's defaults; every one sets what it
 # varies, so that a change of the deck's defaults does not change a cached variant)
 VARIANTS = {
@@ -86,6 +87,7 @@ VARIANTS = {
     "elastic_c0.7_v0.025_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.025, dt=0.0008),
     # large size: the pre-load closer to the first break, the damage phase slower
     "elastic_c0.7_v0.01_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.01, dt=0.0008),
+    "elastic_c0.9_v0.01_dt0.0008": dict(protocol="elastic", es_target=0.9, es_drag="yes", vel=0.01, dt=0.0008),
     "elastic_c0.7_v0.04_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.04, dt=0.0008),
     "elastic_c0.9_v0.04_dt0.0008": dict(protocol="elastic", es_target=0.9, es_drag="yes", vel=0.04, dt=0.0008),
     "elastic_c0.9_v0.03_dt0.0008": dict(protocol="elastic", es_target=0.9, es_drag="yes", vel=0.03, dt=0.0008),
