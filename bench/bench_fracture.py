@@ -224,7 +224,12 @@ def summarise(runs, ref_runs):
     errs = [errors(r, by_seed[r["seed"]]) for r in runs]
     s = dict(wall_s=statistics.mean(r["wall_s"] for r in runs), loop_s=statistics.mean(r["loop_s"] for r in runs),
              steps=statistics.mean(r["steps"] for r in runs), per_seed=errs,
-             peak_MPa=[r["peak_stress_MPa"] for r in runs], printed=runs[0]["printed"])
+             peak_MPa=[r["peak_stress_MPa"] for r in runs], printed=runs[0]["printed"],
+             per_seed_run=[dict(seed=r["seed"], steps=r["steps"], loop_s=r["loop_s"], wall_s=r["wall_s"],
+                                loadavg_start=r.get("loadavg_start"), first_break_disp_um=
+                                r["history_summary"]["first_break_disp_um"], peak_load_nN=r["peak_load_nN"],
+                                disp_at_peak_um=r["disp_at_peak_um"], ruptures=r["ruptures"], peels=r["peels"])
+                           for r in runs])
     for k in ("peak", "disp_at_peak", "ruptures", "peels"):
         s[f"{k}_err_mean"] = statistics.mean(e[k] for e in errs)
         s[f"{k}_err_max"] = max(abs(e[k]) for e in errs)
