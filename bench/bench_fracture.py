@@ -52,6 +52,11 @@ COMMON = C.REPO / "examples" / "common"
 REFERENCES = {"default": {"constant": "const_v0.025_dt0.0008"},
               "large": {"elastic_c0.9": "elastic_c0.9_v0.01_dt0.0008", "elastic": "elastic_c0.7_v0.01_dt0.0008",
                         "constant": "const_v0.01_dt0.0008"}}
+def elastic(es_target, vel):
+    """The elastic start (es_drag yes, dt 0.0008) with its pre-load criticality and pull rate."""
+    return dict(protocol="elastic", es_target=es_target, es_drag="yes", vel=vel, dt=0.0008)
+
+
 # variants: name -> deck variables (over the deck's defaults; every one sets what it
 # varies, so that a change of the deck's defaults does not change a cached variant)
 VARIANTS = {
@@ -87,13 +92,13 @@ VARIANTS = {
     "elastic_c0.7_v0.05_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.05, dt=0.0008),
     "elastic_c0.7_v0.025_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.025, dt=0.0008),
     # large size: the pre-load closer to the first break, the damage phase slower
-    "elastic_c0.7_v0.01_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.01, dt=0.0008),
-    "elastic_c0.9_v0.01_dt0.0008": dict(protocol="elastic", es_target=0.9, es_drag="yes", vel=0.01, dt=0.0008),
-    "elastic_c0.7_v0.04_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.04, dt=0.0008),
-    "elastic_c0.9_v0.04_dt0.0008": dict(protocol="elastic", es_target=0.9, es_drag="yes", vel=0.04, dt=0.0008),
-    "elastic_c0.9_v0.03_dt0.0008": dict(protocol="elastic", es_target=0.9, es_drag="yes", vel=0.03, dt=0.0008),
-    "elastic_c0.9_v0.02_dt0.0008": dict(protocol="elastic", es_target=0.9, es_drag="yes", vel=0.02, dt=0.0008),
-    "elastic_c0.95_v0.02_dt0.0008": dict(protocol="elastic", es_target=0.95, es_drag="yes", vel=0.02, dt=0.0008),
+    "elastic_c0.7_v0.01_dt0.0008": elastic(es_target=0.7, vel=0.01),
+    "elastic_c0.9_v0.01_dt0.0008": elastic(es_target=0.9, vel=0.01),
+    "elastic_c0.7_v0.04_dt0.0008": elastic(es_target=0.7, vel=0.04),
+    "elastic_c0.9_v0.04_dt0.0008": elastic(es_target=0.9, vel=0.04),
+    "elastic_c0.9_v0.03_dt0.0008": elastic(es_target=0.9, vel=0.03),
+    "elastic_c0.9_v0.02_dt0.0008": elastic(es_target=0.9, vel=0.02),
+    "elastic_c0.95_v0.02_dt0.0008": elastic(es_target=0.95, vel=0.02),
 }
 # the variant that is the decks' default at this size (marked in the plot)
 DECK_DEFAULT = {"default": "const_v0.1_dt0.0008", "large": "elastic_c0.7_v0.04_dt0.0008"}
