@@ -46,11 +46,12 @@ from woodspec.lammps_io import read_events  # noqa: E402
 COMMON = C.REPO / "examples" / "common"
 # the slow references (variants below) per size: --reference NAME, default the first.
 # default size: constant at 1/4 of the default pull rate; large: the elastic start at 1/4
-# of the large deck's 0.04 from criticality 0.9 (70 500 steps on seed 4711; within 0.36 %
-# of the peak of the one from 0.7, 197 500 steps: bench/README.md), from 0.7, or the
-# constant pull at 0.01 (~712 000 steps; not yet run against the elastic ones)
+# of the large deck's 0.04 from criticality 0.7 (197 500 steps on seed 4711), from 0.9
+# (70 500 steps, within 0.36 % of the peak of the one from 0.7 on seed 4711; its pre-load
+# breaks walls on seed 1234: bench/README.md), or the constant pull at 0.01 (~712 000
+# steps; not yet run against the elastic ones)
 REFERENCES = {"default": {"constant": "const_v0.025_dt0.0008"},
-              "large": {"elastic_c0.9": "elastic_c0.9_v0.01_dt0.0008", "elastic": "elastic_c0.7_v0.01_dt0.0008",
+              "large": {"elastic": "elastic_c0.7_v0.01_dt0.0008", "elastic_c0.9": "elastic_c0.9_v0.01_dt0.0008",
                         "constant": "const_v0.01_dt0.0008"}}
 def elastic(es_target, vel):
     """The elastic start (es_drag yes, dt 0.0008) with its pre-load criticality and pull rate."""
