@@ -5,11 +5,14 @@ file(GLOB _cpp_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/test_*.cp
 if(_cpp_tests AND NOT GTest_FOUND)
   message(FATAL_ERROR "WOODBEAM: GoogleTest not found: apt-get install libgtest-dev")
 endif()
-# the LAMMPS-free mechanics sources (the SIMD beam loop), with the flags the package uses
-add_library(woodbeam_mech STATIC ${CMAKE_SOURCE_DIR}/src/WOODBEAM/beam_batch.cpp)
+# the LAMMPS-free mechanics sources (the SIMD beam loop and Gear passes), with the flags
+# the package uses
+add_library(woodbeam_mech STATIC ${CMAKE_SOURCE_DIR}/src/WOODBEAM/beam_batch.cpp
+  ${CMAKE_SOURCE_DIR}/src/WOODBEAM/gear_batch.cpp ${CMAKE_SOURCE_DIR}/src/WOODBEAM/isa_level.cpp)
 target_include_directories(woodbeam_mech PUBLIC ${CMAKE_SOURCE_DIR}/src/WOODBEAM)
 target_compile_options(woodbeam_mech PRIVATE
   $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno -fno-trapping-math -fopenmp-simd>)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/WOODBEAM/gear_batch.cpp PROPERTIES COMPILE_OPTIONS "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-ffp-contract=off>")
 foreach(_src ${_cpp_tests})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})

@@ -3,9 +3,8 @@
 ------------------------------------------------------------------------- */
 
 #include "beam_batch.h"
+#include "isa_level.h"
 
-#include <cstring>
-#include <string>
 
 // The build compiles this file with -fno-math-errno and -fno-trapping-math (values are
 // the same): with errno semantics GCC does not vectorise sqrt (whose argument here is a
@@ -167,15 +166,12 @@ inline __attribute__((always_inline)) double max_criticality_of(const Ptrs &p, c
   return m;
 }
 
-// One copy of the loop and of its record per instruction-set level: AVX-512 / AVX2+FMA /
-// SSE2 (one binary for every x86-64 node), chosen once at the first call (the best the
-// CPU runs, or WOODBEAM_BEAM_ISA, see beam_batch_select_isa()).
+// One copy of the loop and of its record per instruction-set level (isa_level.h),
+// the one in use chosen once for every SIMD loop of the package.
 struct IsaLevel {
-  const char *name;
   void (*loop)(const Ptrs &, const BreakCheckRequest &, int, int);
   BreakCandidate (*series_record)(const Ptrs &, const BreakCheckRequest &, int, int);
   double (*max_criticality)(const Ptrs &, const BreakCheckRequest &, int);
-  bool (*runs_here)();
 };
 
 #define WOODBEAM_LEVEL(NAME, ATTR)                                                               \
@@ -191,27 +187,15 @@ struct IsaLevel {
   {                                                                                              \
     return max_criticality_of(p, c, nb);                                                         \
   }
-
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(WOODBEAM_NO_CLONES)
-WOODBEAM_LEVEL(v4, __attribute__((target("arch=x86-64-v4"))))
-WOODBEAM_LEVEL(v3, __attribute__((target("arch=x86-64-v3"))))
-WOODBEAM_LEVEL(v1, )
-const IsaLevel LEVELS[] = {
-    {"x86-64-v4", loop_v4, series_record_v4, max_criticality_v4, [] { return __builtin_cpu_supports("x86-64-v4") > 0; }},
-    {"x86-64-v3", loop_v3, series_record_v3, max_criticality_v3, [] { return __builtin_cpu_supports("x86-64-v3") > 0; }},
-    {"default", loop_v1, series_record_v1, max_criticality_v1, [] { return true; }}};
-#else
-WOODBEAM_LEVEL(v1, )
-const IsaLevel LEVELS[] = {{"default", loop_v1, series_record_v1, max_criticality_v1, [] { return true; }}};
-#endif
+#define WOODBEAM_LEVEL_ENTRY(NAME, ATTR) {loop_##NAME, series_record_##NAME, max_criticality_##NAME},
+WOODBEAM_FOR_EACH_ISA(WOODBEAM_LEVEL)
+const IsaLevel LEVELS[] = {WOODBEAM_FOR_EACH_ISA(WOODBEAM_LEVEL_ENTRY)};
 #undef WOODBEAM_LEVEL
+#undef WOODBEAM_LEVEL_ENTRY
 
-const IsaLevel *level = nullptr;    // the level in use (set at the first call)
-
-const IsaLevel &isa_level()
+const IsaLevel &level_in_use()
 {
-  if (!level) beam_batch_select_isa(nullptr);
-  return *level;
+  return LEVELS[WoodBeam::isa_level()];
 }
 
 // The same beam with atan2 (loads into the outputs); returns its flag (0, 2, 4) and, for
@@ -237,32 +221,17 @@ double exact_one(const Ptrs &p, const BreakCheckRequest &c, int n, int mode, Bre
 
 int beam_batch_select_isa(const char *name)
 {
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(WOODBEAM_NO_CLONES)
-  __builtin_cpu_init();
-#endif
-  for (const IsaLevel &l : LEVELS) {
-    if (name && std::strcmp(name, l.name) != 0) continue;
-    if (!l.runs_here()) {
-      if (name) return -1;
-      continue;
-    }
-    level = &l;
-    return 0;
-  }
-  return -2;
+  return isa_select(name);
 }
 
 const char *beam_batch_isa()
 {
-  return isa_level().name;
+  return isa_name();
 }
 
 const char *beam_batch_isa_names()
 {
-  static std::string names;
-  if (names.empty())
-    for (const IsaLevel &l : LEVELS) names += (names.empty() ? "" : ", ") + std::string(l.name);
-  return names.c_str();
+  return isa_names();
 }
 
 void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x, const double *q,
@@ -287,7 +256,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
   if (check) c.inv_eps += first;
   if (!check) c.params.peel = 0;
   const int mode = (energy ? 1 : 0) | (check ? 2 : 0) | (c.params.peel ? 4 : 0);
-  isa_level().loop(p, c, nb, mode);
+  level_in_use().loop(p, c, nb, mode);
   // flags are 0 for almost every beam: a vectorised sum first (a reduction inside the
   // beam loop keeps GCC from vectorising some of its variants)
   double *flag = out.flag.data();
@@ -296,7 +265,7 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
   for (int n = 0; n < nb; n++) any += flag[n];
   const bool want_max = check && check->want_max;
   if (any == 0.0) {
-    if (want_max) out.crit_max = isa_level().max_criticality(p, c, nb);
+    if (want_max) out.crit_max = level_in_use().max_criticality(p, c, nb);
     return;
   }
   BreakCandidate h;
@@ -309,11 +278,11 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
     }
     const int mech = (int) flag[n] >> 1;
     if (mech == BREAK_NONE) continue;
-    if (!exact) h = isa_level().series_record(p, c, n, mech);
+    if (!exact) h = level_in_use().series_record(p, c, n, mech);
     h.bond += first;
     out.hits.push_back(h);
   }
-  if (want_max) out.crit_max = isa_level().max_criticality(p, c, nb);
+  if (want_max) out.crit_max = level_in_use().max_criticality(p, c, nb);
 }
 
 }    // namespace WoodBeam

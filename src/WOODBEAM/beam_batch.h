@@ -63,6 +63,8 @@ void beam_batch_forces(const BeamBatch &b, int first, int last, const double *x,
 // "x86-64-v4" (AVX-512), "x86-64-v3" (AVX2 + FMA), "default" (SSE2); elsewhere
 // "default"). Without a call of beam_batch_select_isa() the first loop picks the best
 // level the CPU runs. The levels round differently (FMA): results agree to round-off.
+// The level is that of every SIMD loop of the package (isa_level.h: these are its
+// functions under the beam loop's names).
 const char *beam_batch_isa();
 const char *beam_batch_isa_names();    // every level of this build, best first
 // Use level name (nullptr: the best the CPU runs). Returns 0, -1 if this CPU cannot run

@@ -13,6 +13,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "isa_select.h"
 #include "special_release.h"
 #include "woodbeam_compat.h"
 
@@ -167,24 +168,10 @@ void BondTimoshenko::init_style()
   select_isa();
 }
 
-// the instruction-set level of the beam loop: the best this CPU runs, or the one the
-// environment variable WOODBEAM_BEAM_ISA names (for benchmarks); logged once
+// the instruction-set level of the beam loop (isa_select.h), logged once
 void BondTimoshenko::select_isa()
 {
-  const char *want = std::getenv("WOODBEAM_BEAM_ISA");
-  if (want && *want) {
-    const int err = beam_batch_select_isa(want);
-    if (err == -2)
-      error->all(FLERR, "Bond style timoshenko: WOODBEAM_BEAM_ISA={} is not a level of this build ({})",
-                 want, beam_batch_isa_names());
-    if (err == -1)
-      error->all(FLERR, "Bond style timoshenko: WOODBEAM_BEAM_ISA={}: this CPU cannot run that level", want);
-  }
-  if (isa_logged) return;
-  isa_logged = 1;
-  if (comm->me == 0)
-    utils::logmesg(lmp, "Bond style timoshenko: beam loop compiled for {} (levels of this build: {})\n",
-                   beam_batch_isa(), beam_batch_isa_names());
+  woodbeam_select_isa(lmp, "Bond style timoshenko", "beam loop", &isa_logged);
 }
 
 /* ----------------------------------------------------------------------

@@ -28,6 +28,7 @@
 #include "update.h"
 
 #include "bond_timoshenko.h"
+#include "isa_select.h"
 #include "planar_rotation.h"
 #include "restart_extra.h"
 
@@ -61,14 +62,6 @@ static inline void drag_and_2d(double *v, double *f, double *omega, double *torq
   }
 }
 
-// the quaternion of theta: libm's cos, sin of theta/2 (exact), or their series
-static inline void update_quat(double *q, double theta, bool exact)
-{
-  if (exact) WoodBeam::quat_from_theta(theta, q);
-  else
-    WoodBeam::quat_from_theta_series(theta, q);
-}
-
 static constexpr double RUNAWAY = 1.0;    // max |v| dt / radius and |omega| dt per step
 
 // the optional keywords, in the order of the doc; the parser switches on the index
@@ -97,11 +90,12 @@ static std::string keyword_list()
 /* ---------------------------------------------------------------------- */
 
 FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), gstate(nullptr), gflag(nullptr), inertia(0.5), check_every(100),
+    Fix(lmp, narg, arg), gflag(nullptr), inertia(0.5), check_every(100),
     start_mode(START_ZERO), omega_max_user(0.0), omega_max(0.0), dtcrit(0.0),
     omega_source("none"), ftm2v(1.0), damp_flag(0), gamma_t(0.0), gamma_r(0.0),
-    damp_group(nullptr), damp_groupbit(0), flag2d(0), rotation_exact(0)
+    damp_group(nullptr), damp_groupbit(0), flag2d(0), rotation_exact(0), isa_logged(0)
 {
+  for (auto &g : gstate) g = nullptr;
   if (domain->dimension != 2)
     error->all(FLERR, "Fix gear requires a 2d simulation (dimension 2), this one is {}d",
                domain->dimension);
@@ -211,7 +205,7 @@ FixGear::~FixGear()
   if (copymode) return;
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(gstate);
+  for (auto &g : gstate) memory->destroy(g);
   memory->destroy(gflag);
   delete[] damp_group;
 }
@@ -234,6 +228,7 @@ void FixGear::init()
     error->all(FLERR, "Fix gear does not support run_style respa");
 
   reset_dt();
+  woodbeam_select_isa(lmp, "Fix gear", "predictor and corrector passes", &isa_logged);
 
   double *radius = atom->radius;
   double *rmass = atom->rmass;
@@ -318,18 +313,58 @@ void FixGear::damp_and_2d()
 
 void FixGear::init_atom(int i)
 {
-  double *s = state(i);
+  using namespace WoodBeam::Gear;
+  double **s = gstate;
   const double m = atom->rmass[i];
   const double r = atom->radius[i];
   const double *f = atom->f[i];
-  s[AX] = f[0] * ftm2v / m;
-  s[AY] = f[1] * ftm2v / m;
-  s[BX] = s[BY] = s[CX] = s[CY] = 0.0;
-  s[TH] = WoodBeam::theta_from_quat(atom->quat[i]);
-  WoodBeam::quat_from_theta(s[TH], atom->quat[i]);    // unit
-  s[TA] = atom->torque[i][2] * ftm2v / (inertia * m * r * r);
-  s[TB] = s[TC] = 0.0;
-  gflag[i] = (start_mode == START_JERK) ? 1 : 2;
+  s[AX][i] = f[0] * ftm2v / m;
+  s[AY][i] = f[1] * ftm2v / m;
+  s[BX][i] = s[BY][i] = s[CX][i] = s[CY][i] = 0.0;
+  s[TH][i] = WoodBeam::theta_from_quat(atom->quat[i]);
+  WoodBeam::quat_from_theta(s[TH][i], atom->quat[i]);    // unit
+  s[TA][i] = atom->torque[i][2] * ftm2v / (inertia * m * r * r);
+  s[TB][i] = s[TC][i] = 0.0;
+  gflag[i] = (start_mode == START_JERK) ? FLAG_START : FLAG_RUNNING;
+}
+
+/* ----------------------------------------------------------------------
+   the atoms 0..nlocal-1 and the parameters of the passes of gear_batch.h
+------------------------------------------------------------------------- */
+
+WoodBeam::Gear::Atoms FixGear::atoms_of(int nlocal) const
+{
+  WoodBeam::Gear::Atoms a;
+  a.n = nlocal;
+  a.x = atom->x[0];
+  a.v = atom->v[0];
+  a.omega = atom->omega[0];
+  a.quat = atom->quat[0];
+  a.f = atom->f[0];
+  a.torque = atom->torque[0];
+  a.rmass = atom->rmass;
+  a.radius = atom->radius;
+  a.mask = atom->mask;
+  a.flag = gflag;
+  for (int k = 0; k < NVAL; k++) a.s[k] = gstate[k];
+  return a;
+}
+
+WoodBeam::Gear::PassParams FixGear::pass_params() const
+{
+  WoodBeam::Gear::PassParams p;
+  p.k = gk;
+  p.groupbit = groupbit;
+  p.group_all = (igroup == 0);    // group all: every atom has its bit
+  p.exact = rotation_exact != 0;
+  p.ftm2v = ftm2v;
+  p.inertia = inertia;
+  p.damp = damp_flag != 0;
+  p.twod = flag2d != 0;
+  p.damp_bit = damp_groupbit;
+  p.gamma_t = gamma_t;
+  p.gamma_r = gamma_r;
+  return p;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -343,36 +378,7 @@ void FixGear::initial_integrate(int /*vflag*/)
   for (int i = 0; i < nlocal; i++)
     if ((mask[i] & groupbit) && gflag[i] == 0) init_atom(i);
   if (nlocal == 0) return;
-
-  const Gear::Coeffs k = gk;
-  const int exact = rotation_exact;
-  // LAMMPS' per-atom vectors are contiguous: flat, non-aliasing pointers, and each
-  // node's state in locals, so that the compiler keeps it in registers
-  double *__restrict X = atom->x[0], *__restrict V = atom->v[0], *__restrict W = atom->omega[0];
-  double *__restrict Q = atom->quat[0], *__restrict G = gstate;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    double *__restrict s = G + (bigint) i * NVAL;
-    double x = X[3 * i], y = X[3 * i + 1], vx = V[3 * i], vy = V[3 * i + 1];
-    double th = s[TH], w = W[3 * i + 2];
-    double ax = s[AX], bx = s[BX], ay = s[AY], by = s[BY], ta = s[TA], tb = s[TB];
-    Gear::predict(k, x, vx, ax, bx, s[CX]);
-    Gear::predict(k, y, vy, ay, by, s[CY]);
-    Gear::predict(k, th, w, ta, tb, s[TC]);
-    X[3 * i] = x;
-    X[3 * i + 1] = y;
-    V[3 * i] = vx;
-    V[3 * i + 1] = vy;
-    W[3 * i + 2] = w;
-    s[AX] = ax;
-    s[BX] = bx;
-    s[AY] = ay;
-    s[BY] = by;
-    s[TH] = th;
-    s[TA] = ta;
-    s[TB] = tb;
-    update_quat(Q + 4 * i, th, exact);
-  }
+  Gear::predict_atoms(atoms_of(nlocal), pass_params());
 }
 
 /* ---------------------------------------------------------------------- */
@@ -394,81 +400,22 @@ void FixGear::final_integrate()
 }
 
 /* ----------------------------------------------------------------------
-   the corrector of every atom of the group, after the drag and the 2d constraint;
+   the corrector of every atom of the group, after the drag and the 2d constraint
+   (the same operations fix viscous, viscous/sphere and enforce2d do in post_force, here
+   after every post_force fix, in this one pass over the atoms);
    CHECK: also the blow-up measures of check_blowup() (in the same pass)
 ------------------------------------------------------------------------- */
 
 template <bool CHECK> void FixGear::correct_all(double *local)
 {
-  int *mask = atom->mask;
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
   if (nlocal == 0) return;
-  const Gear::Coeffs k = gk;
-  const int damp = damp_flag;
-  const int damp_bit = damp_groupbit;
-  const int twod = flag2d;
-  const double gt = gamma_t, gr = gamma_r, dt2 = update->dt * update->dt;
-  const int exact = rotation_exact;
-  double *__restrict X = atom->x[0], *__restrict V = atom->v[0], *__restrict F = atom->f[0];
-  double *__restrict W = atom->omega[0], *__restrict T = atom->torque[0];
-  double *__restrict Q = atom->quat[0], *__restrict G = gstate;
-  const double *__restrict rmass = atom->rmass, *__restrict radius = atom->radius;
-  double nonfinite = 0.0, runaway2 = 0.0;
-
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    // the drag of fix viscous and viscous/sphere on the predicted velocities, and the
-    // constraint of fix enforce2d, in that order: the same operations those fixes do in
-    // post_force, here after every post_force fix, in this one pass over the atoms
-    drag_and_2d(V + 3 * i, F + 3 * i, W + 3 * i, T + 3 * i, damp && (mask[i] & damp_bit), gt, gr,
-                twod);
-    double *__restrict s = G + (bigint) i * NVAL;
-    const double minv = ftm2v / rmass[i];
-    const double ax = F[3 * i] * minv;
-    const double ay = F[3 * i + 1] * minv;
-    const double at = T[3 * i + 2] * minv / (inertia * radius[i] * radius[i]);
-    double x = X[3 * i], y = X[3 * i + 1], vx = V[3 * i], vy = V[3 * i + 1];
-    double th = s[TH], w = W[3 * i + 2];
-    double sx[3] = {s[AX], s[BX], s[CX]}, sy[3] = {s[AY], s[BY], s[CY]};
-    double st[3] = {s[TA], s[TB], s[TC]};
-    if (gflag[i] == 1) {
-      Gear::start_jerk(k, ax, x, vx, sx[0], sx[1]);
-      Gear::start_jerk(k, ay, y, vy, sy[0], sy[1]);
-      Gear::start_jerk(k, at, th, w, st[0], st[1]);
-      gflag[i] = 2;
-    }
-    Gear::correct(k, ax, x, vx, sx[0], sx[1], sx[2]);
-    Gear::correct(k, ay, y, vy, sy[0], sy[1], sy[2]);
-    Gear::correct(k, at, th, w, st[0], st[1], st[2]);
-    X[3 * i] = x;
-    X[3 * i + 1] = y;
-    V[3 * i] = vx;
-    V[3 * i + 1] = vy;
-    W[3 * i + 2] = w;
-    s[AX] = sx[0];
-    s[BX] = sx[1];
-    s[CX] = sx[2];
-    s[AY] = sy[0];
-    s[BY] = sy[1];
-    s[CY] = sy[2];
-    s[TH] = th;
-    s[TA] = st[0];
-    s[TB] = st[1];
-    s[TC] = st[2];
-    update_quat(Q + 4 * i, th, exact);
-    if (CHECK) {
-      if (!std::isfinite(x + y + vx + vy + w + th)) {
-        nonfinite += 1.0;
-        continue;
-      }
-      const double rv2 = (vx * vx + vy * vy) * dt2 / (radius[i] * radius[i]);
-      runaway2 = MAX(runaway2, MAX(rv2, w * w * dt2));
-    }
-  }
+  const Gear::BlowupMeasures m =
+      Gear::correct_atoms(atoms_of(nlocal), pass_params(), CHECK, update->dt * update->dt);
   if (CHECK) {
-    local[0] = nonfinite;
-    local[1] = runaway2;
+    local[0] = m.nonfinite;
+    local[1] = m.runaway2;
   }
 }
 
@@ -577,13 +524,13 @@ void FixGear::sync_theta_with_quat()
 {
   double **quat = atom->quat;
   int *mask = atom->mask;
+  double *th = gstate[WoodBeam::Gear::TH];
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (gflag[i] == 0) continue;
-    double *s = state(i);
-    if (WoodBeam::quat_matches(s[TH], quat[i])) continue;
-    s[TH] = WoodBeam::follow_quat(s[TH], quat[i]);
-    WoodBeam::quat_from_theta(s[TH], quat[i]);
+    if (gflag[i] == WoodBeam::Gear::FLAG_NEW) continue;
+    if (WoodBeam::quat_matches(th[i], quat[i])) continue;
+    th[i] = WoodBeam::follow_quat(th[i], quat[i]);
+    WoodBeam::quat_from_theta(th[i], quat[i]);
   }
 }
 
@@ -618,35 +565,32 @@ double FixGear::memory_usage()
 
 void FixGear::grow_arrays(int nmax)
 {
-  memory->grow(gstate, (bigint) nmax * NVAL, "fix_gear:gstate");
+  for (auto &g : gstate) memory->grow(g, nmax, "fix_gear:gstate");
   memory->grow(gflag, nmax, "fix_gear:gflag");
 }
 
 void FixGear::copy_arrays(int i, int j, int /*delflag*/)
 {
-  memcpy(state(j), state(i), NVAL * sizeof(double));
+  for (auto &g : gstate) g[j] = g[i];
   gflag[j] = gflag[i];
 }
 
 void FixGear::set_arrays(int i)
 {
-  double *s = state(i);
-  for (int k = 0; k < NVAL; k++) s[k] = 0.0;
-  gflag[i] = 0;
+  for (auto &g : gstate) g[i] = 0.0;
+  gflag[i] = WoodBeam::Gear::FLAG_NEW;
 }
 
 int FixGear::pack_exchange(int i, double *buf)
 {
-  const double *s = state(i);
-  for (int k = 0; k < NVAL; k++) buf[k] = s[k];
+  for (int k = 0; k < NVAL; k++) buf[k] = gstate[k][i];
   buf[FLAG] = (double) gflag[i];
   return NSTATE;
 }
 
 int FixGear::unpack_exchange(int nlocal, double *buf)
 {
-  double *s = state(nlocal);
-  for (int k = 0; k < NVAL; k++) s[k] = buf[k];
+  for (int k = 0; k < NVAL; k++) gstate[k][nlocal] = buf[k];
   gflag[nlocal] = (signed char) buf[FLAG];
   return NSTATE;
 }
@@ -655,8 +599,7 @@ int FixGear::pack_restart(int i, double *buf)
 {
   // buf[0] = size, the convention all fixes use for atom->extra
   buf[0] = NSTATE + 1;
-  const double *s = state(i);
-  for (int k = 0; k < NVAL; k++) buf[k + 1] = s[k];
+  for (int k = 0; k < NVAL; k++) buf[k + 1] = gstate[k][i];
   buf[FLAG + 1] = (double) gflag[i];
   return NSTATE + 1;
 }
@@ -664,8 +607,7 @@ int FixGear::pack_restart(int i, double *buf)
 void FixGear::unpack_restart(int nlocal, int nth)
 {
   const double *v = WoodBeam::restart_values(atom->extra[nlocal], nth);
-  double *s = state(nlocal);
-  for (int k = 0; k < NVAL; k++) s[k] = v[k];
+  for (int k = 0; k < NVAL; k++) gstate[k][nlocal] = v[k];
   gflag[nlocal] = (signed char) v[NVAL];
 }
 

@@ -15,18 +15,18 @@ FixStyle(gear,FixGear);
 #define LMP_FIX_GEAR_H
 
 #include "fix.h"
-#include "gear_scheme.h"
+#include "gear_batch.h"
 
 namespace LAMMPS_NS {
 
 class FixGear : public Fix {
  public:
-  // per-atom state: physical higher derivatives (v and omega live in atom->v, atom->omega)
-  enum { AX, AY, BX, BY, CX, CY, TH, TA, TB, TC, FLAG, NSTATE };
-  // FLAG: 0 = not initialised, 1 = initialised, first step pending (start jerk), 2 = running
-  // stored as NVAL doubles (AX..TC) in gstate and one byte in gflag (memory: 81 instead of
-  // 96 bytes per atom); exchange and restart buffers carry all NSTATE values, FLAG last
-  static constexpr int NVAL = FLAG;
+  // per-atom state: physical higher derivatives (v and omega live in atom->v, atom->omega),
+  // the values Gear::AX..TC (gear_batch.h), one array each (gstate[k][i]), and the flag
+  // (Gear::FLAG_NEW, FLAG_START, FLAG_RUNNING) in gflag (memory: 81 bytes per atom);
+  // exchange and restart buffers carry all NSTATE values, FLAG last
+  static constexpr int NVAL = WoodBeam::Gear::NVAL;
+  static constexpr int FLAG = NVAL, NSTATE = NVAL + 1;
   enum { START_ZERO, START_JERK };
 
   FixGear(class LAMMPS *, int, char **);
@@ -52,7 +52,7 @@ class FixGear : public Fix {
   int maxsize_restart() override;
 
  protected:
-  double *gstate;            // per-atom Gear state, NVAL values per atom (flat)
+  double *gstate[NVAL];      // per-atom Gear state, one array per value
   signed char *gflag;        // per-atom FLAG
   double inertia;            // I = inertia * m * r^2
   int check_every;           // blow-up check interval (0 = off)
@@ -69,8 +69,10 @@ class FixGear : public Fix {
   int damp_groupbit;
   int flag2d;                // 1 = zero v_z, f_z, omega_x,y, torque_x,y (fix enforce2d)
   int rotation_exact;        // 1 = quaternion from libm cos/sin of theta (reference), 0 = series
+  int isa_logged;            // 1: the passes' instruction-set level is in the log
 
-  double *state(int i) { return gstate + (bigint) i * NVAL; }
+  WoodBeam::Gear::Atoms atoms_of(int nlocal) const;
+  WoodBeam::Gear::PassParams pass_params() const;
   int parse_keyword(int, int, char **);
   int parse_damp(int, int, char **);
   void init_atom(int);

@@ -12,6 +12,7 @@
 #define WOODBEAM_PLANAR_ROTATION_H
 
 #include <cmath>
+#include <cstring>
 
 namespace WoodBeam {
 
@@ -51,24 +52,51 @@ constexpr double SERIES_MAX_HALF_ANGLE = 524288.0;    // 2^19: |n| < 2^19
 // in Estrin form (short dependency chains: their latency is the cost); for |r| <= 2^-5
 // (the rotations of almost every node) to r^8 and r^7 (first omitted terms r^10/10!,
 // r^9/9!: < 3e-18 relative there), else to r^16 and r^17
+constexpr double SHORT_SERIES_MAX = 0.03125;
+
+inline void cos_sin_poly_short(double x, double x2, double &C, double &S)
+{
+  C = (1.0 / 24 - x * (1.0 / 720)) + x2 * (1.0 / 40320);
+  S = (-1.0 / 6 + x * (1.0 / 120)) + x2 * (-1.0 / 5040);
+}
+
+inline void cos_sin_poly_long(double x, double x2, double &C, double &S)
+{
+  const double x4 = x2 * x2;
+  C = ((1.0 / 24 - x * (1.0 / 720)) + x2 * (1.0 / 40320 - x * (1.0 / 3628800))) +
+      x4 * ((1.0 / 479001600 - x * (1.0 / 87178291200.0)) + x2 * (1.0 / 20922789888000.0));
+  S = ((-1.0 / 6 + x * (1.0 / 120)) + x2 * (-1.0 / 5040 + x * (1.0 / 362880))) +
+      x4 * ((-1.0 / 39916800 + x * (1.0 / 6227020800.0)) +
+            x2 * (-1.0 / 1307674368000.0 + x * (1.0 / 355687428096000.0)));
+}
+
+inline void cos_sin_from_poly(double r, double x, double x2, double C, double S, double &c,
+                              double &s)
+{
+  const double hx = 0.5 * x, w = 1.0 - hx;
+  c = w + (((1.0 - w) - hx) + x2 * C);
+  s = r + r * x * S;
+}
+
 inline void cos_sin_reduced(double r, double &c, double &s)
 {
   const double x = r * r, x2 = x * x;
   double C, S;
-  if (std::fabs(r) <= 0.03125) {
-    C = (1.0 / 24 - x * (1.0 / 720)) + x2 * (1.0 / 40320);
-    S = (-1.0 / 6 + x * (1.0 / 120)) + x2 * (-1.0 / 5040);
-  } else {
-    const double x4 = x2 * x2;
-    C = ((1.0 / 24 - x * (1.0 / 720)) + x2 * (1.0 / 40320 - x * (1.0 / 3628800))) +
-        x4 * ((1.0 / 479001600 - x * (1.0 / 87178291200.0)) + x2 * (1.0 / 20922789888000.0));
-    S = ((-1.0 / 6 + x * (1.0 / 120)) + x2 * (-1.0 / 5040 + x * (1.0 / 362880))) +
-        x4 * ((-1.0 / 39916800 + x * (1.0 / 6227020800.0)) +
-              x2 * (-1.0 / 1307674368000.0 + x * (1.0 / 355687428096000.0)));
-  }
-  const double hx = 0.5 * x, w = 1.0 - hx;
-  c = w + (((1.0 - w) - hx) + x2 * C);
-  s = r + r * x * S;
+  if (std::fabs(r) <= SHORT_SERIES_MAX) cos_sin_poly_short(x, x2, C, S);
+  else
+    cos_sin_poly_long(x, x2, C, S);
+  cos_sin_from_poly(r, x, x2, C, S, c, s);
+}
+
+// Cody-Waite reduction of h = theta/2 (see above)
+constexpr double TWO_OVER_PI = 0.63661977236758134308;
+constexpr double ROUND_TO_INT = 6755399441055744.0;    // 1.5 * 2^52: adding it rounds to an integer
+constexpr double PIO2_1 = 0x1.921fb544p+0, PIO2_2 = 0x1.0b4611a6p-34, PIO2_3 = 0x1.3198a2ep-69;
+constexpr double PI_OVER_4 = 0.78539816339744830962;
+
+inline double cody_waite(double h, double n)
+{
+  return ((h - n * PIO2_1) - n * PIO2_2) - n * PIO2_3;
 }
 
 // the quaternion of the rotation by theta about z, as quat_from_theta() to 1-2 ulp
@@ -81,7 +109,7 @@ inline void quat_from_theta_series(double theta, double q[4])
   const double h = 0.5 * theta;
   q[1] = 0.0;
   q[2] = 0.0;
-  if (std::fabs(h) <= 0.78539816339744830962) {    // |h| <= pi/4 (most nodes): no reduction
+  if (std::fabs(h) <= PI_OVER_4) {    // |h| <= pi/4 (most nodes): no reduction
     cos_sin_reduced(h, q[0], q[3]);
     return;
   }
@@ -89,17 +117,48 @@ inline void quat_from_theta_series(double theta, double q[4])
     quat_from_theta(theta, q);
     return;
   }
-  constexpr double TWO_OVER_PI = 0.63661977236758134308;
-  constexpr double ROUND = 6755399441055744.0;    // 1.5 * 2^52: adding it rounds to an integer
-  constexpr double P1 = 0x1.921fb544p+0, P2 = 0x1.0b4611a6p-34, P3 = 0x1.3198a2ep-69;
-  const double n = (h * TWO_OVER_PI + ROUND) - ROUND;
-  const double r = ((h - n * P1) - n * P2) - n * P3;
+  const double n = (h * TWO_OVER_PI + ROUND_TO_INT) - ROUND_TO_INT;
+  const double r = cody_waite(h, n);
   double c, s;
   cos_sin_reduced(r, c, s);
   const int k = static_cast<int>(n) & 3;    // n mod 4, also for n < 0
   const double sa = (k & 1) ? c : s, ca = (k & 1) ? s : c;
   q[0] = ((k + 1) & 2) ? -ca : ca;
   q[3] = (k & 2) ? -sa : sa;
+}
+
+// The same without branches, for SIMD loops (fix gear's passes): both polynomials and
+// the reduction for every theta, the results selected; the same bits as
+// quat_from_theta_series() (q0 = c, q3 = s) where it returns true, i.e. for
+// |theta/2| <= SERIES_MAX_HALF_ANGLE; elsewhere (also non-finite theta) c and s are
+// meaningless and the caller takes quat_from_theta(). For |h| <= pi/4 n is 0 and the
+// reduction returns h itself; the quadrant n mod 4 is read from the low bits of
+// h 2/pi + 1.5 2^52 (= n mod 4 for |n| < 2^51, as (int) n & 3), which is defined for
+// every input.
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline bool cos_sin_half_branchless(double theta, double &c, double &s)
+{
+  const double h = 0.5 * theta, ah = std::fabs(h);
+  const bool reduce = !(ah <= PI_OVER_4);
+  const double t = h * TWO_OVER_PI + ROUND_TO_INT;
+  const double n = reduce ? t - ROUND_TO_INT : 0.0;
+  const double r = cody_waite(h, n);
+  const double x = r * r, x2 = x * x;
+  double Cs, Ss, Cl, Sl;
+  cos_sin_poly_short(x, x2, Cs, Ss);
+  cos_sin_poly_long(x, x2, Cl, Sl);
+  const bool shrt = std::fabs(r) <= SHORT_SERIES_MAX;
+  double cr, sr;
+  cos_sin_from_poly(r, x, x2, shrt ? Cs : Cl, shrt ? Ss : Sl, cr, sr);
+  unsigned long long bits;
+  std::memcpy(&bits, &t, sizeof bits);
+  const unsigned long long k = reduce ? (bits & 3) : 0;
+  const double sa = (k & 1) ? cr : sr, ca = (k & 1) ? sr : cr;
+  c = ((k + 1) & 2) ? -ca : ca;
+  s = (k & 2) ? -sa : sa;
+  return ah <= SERIES_MAX_HALF_ANGLE;
 }
 
 // q (or -q) is the quaternion of theta to 1e-12 (in the sum of the component differences)

@@ -46,3 +46,7 @@ set_property(SOURCE ${_wb_sources} APPEND PROPERTY COMPILE_DEFINITIONS
 # neither option changes a computed value
 set_property(SOURCE ${LAMMPS_SOURCE_DIR}/WOODBEAM/beam_batch.cpp APPEND PROPERTY COMPILE_OPTIONS
   "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fno-trapping-math;-fopenmp-simd>")
+# the Gear passes of fix gear: the same, and no FMA contraction (every instruction-set
+# level gives the bits of the scalar per-atom functions)
+set_property(SOURCE ${LAMMPS_SOURCE_DIR}/WOODBEAM/gear_batch.cpp APPEND PROPERTY COMPILE_OPTIONS
+  "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fno-trapping-math;-fopenmp-simd;-ffp-contract=off>")
