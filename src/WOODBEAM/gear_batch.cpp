@@ -9,6 +9,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <vector>
 
 // The build compiles this file with -ffp-contract=off (no FMA at any level: the passes
 // give the bits of the per-atom functions) and -fno-trapping-math (GCC if-converts the
@@ -54,15 +55,45 @@ WB_INLINE int store_quat(double *__restrict Q, int i, bool act, double th)
   return (act && !ok) ? 1 : 0;
 }
 
-// predictor of the atoms of the group (SEL = EVERY: every atom is); x, y, z (unchanged)
-// of an atom are stored together, as v and omega, for whole-vector stores
-template <int SEL> WB_INLINE int predict_loop(const Atoms &a, const PassParams &p)
+// predictor of the atoms of the group (SEL = EVERY: every atom is), translation and
+// rotation in two loops (they share no array: fewer registers, no extra memory traffic);
+// x, y, z (unchanged) of an atom are stored together, as v and omega, for whole-vector stores
+template <int SEL> WB_INLINE void predict_translation(const Atoms &a, const PassParams &p)
 {
-  double *__restrict X = a.x, *__restrict V = a.v, *__restrict W = a.omega, *__restrict Q = a.quat;
+  double *__restrict X = a.x, *__restrict V = a.v;
   double *__restrict SAX = a.s[AX], *__restrict SAY = a.s[AY], *__restrict SBX = a.s[BX],
-         *__restrict SBY = a.s[BY], *__restrict STH = a.s[TH], *__restrict STA = a.s[TA],
-         *__restrict STB = a.s[TB];
-  const double *__restrict SCX = a.s[CX], *__restrict SCY = a.s[CY], *__restrict STC = a.s[TC];
+         *__restrict SBY = a.s[BY];
+  const double *__restrict SCX = a.s[CX], *__restrict SCY = a.s[CY];
+  const int *__restrict M = a.mask;
+  const int n = a.n, gb = p.groupbit;
+  const Coeffs k = p.k;
+#pragma omp simd
+  for (int i = 0; i < n; i++) {
+    const bool act = selected<SEL>(M[i], gb, FLAG_RUNNING);
+    const double x0 = X[3 * i], y0 = X[3 * i + 1], z0 = X[3 * i + 2];
+    const double vx0 = V[3 * i], vy0 = V[3 * i + 1], vz0 = V[3 * i + 2];
+    const double ax0 = SAX[i], bx0 = SBX[i], ay0 = SAY[i], by0 = SBY[i];
+    double x = x0, y = y0, vx = vx0, vy = vy0, ax = ax0, bx = bx0, ay = ay0, by = by0;
+    predict(k, x, vx, ax, bx, SCX[i]);
+    predict(k, y, vy, ay, by, SCY[i]);
+    X[3 * i] = act ? x : x0;
+    X[3 * i + 1] = act ? y : y0;
+    X[3 * i + 2] = z0;
+    V[3 * i] = act ? vx : vx0;
+    V[3 * i + 1] = act ? vy : vy0;
+    V[3 * i + 2] = vz0;
+    SAX[i] = act ? ax : ax0;
+    SBX[i] = act ? bx : bx0;
+    SAY[i] = act ? ay : ay0;
+    SBY[i] = act ? by : by0;
+  }
+}
+
+template <int SEL> WB_INLINE int predict_rotation(const Atoms &a, const PassParams &p)
+{
+  double *__restrict W = a.omega, *__restrict Q = a.quat;
+  double *__restrict STH = a.s[TH], *__restrict STA = a.s[TA], *__restrict STB = a.s[TB];
+  const double *__restrict STC = a.s[TC];
   const int *__restrict M = a.mask;
   const int n = a.n, gb = p.groupbit;
   const Coeffs k = p.k;
@@ -70,29 +101,13 @@ template <int SEL> WB_INLINE int predict_loop(const Atoms &a, const PassParams &
 #pragma omp simd reduction(+ : fallback)
   for (int i = 0; i < n; i++) {
     const bool act = selected<SEL>(M[i], gb, FLAG_RUNNING);
-    const double x0 = X[3 * i], y0 = X[3 * i + 1], z0 = X[3 * i + 2];
-    const double vx0 = V[3 * i], vy0 = V[3 * i + 1], vz0 = V[3 * i + 2];
     const double wx0 = W[3 * i], wy0 = W[3 * i + 1], w0 = W[3 * i + 2];
-    const double ax0 = SAX[i], bx0 = SBX[i], ay0 = SAY[i], by0 = SBY[i];
     const double th0 = STH[i], ta0 = STA[i], tb0 = STB[i];
-    double x = x0, y = y0, vx = vx0, vy = vy0, w = w0, th = th0;
-    double ax = ax0, bx = bx0, ay = ay0, by = by0, ta = ta0, tb = tb0;
-    predict(k, x, vx, ax, bx, SCX[i]);
-    predict(k, y, vy, ay, by, SCY[i]);
+    double w = w0, th = th0, ta = ta0, tb = tb0;
     predict(k, th, w, ta, tb, STC[i]);
-    X[3 * i] = act ? x : x0;
-    X[3 * i + 1] = act ? y : y0;
-    X[3 * i + 2] = z0;
-    V[3 * i] = act ? vx : vx0;
-    V[3 * i + 1] = act ? vy : vy0;
-    V[3 * i + 2] = vz0;
     W[3 * i] = wx0;
     W[3 * i + 1] = wy0;
     W[3 * i + 2] = act ? w : w0;
-    SAX[i] = act ? ax : ax0;
-    SBX[i] = act ? bx : bx0;
-    SAY[i] = act ? ay : ay0;
-    SBY[i] = act ? by : by0;
     STH[i] = act ? th : th0;
     STA[i] = act ? ta : ta0;
     STB[i] = act ? tb : tb0;
@@ -101,25 +116,87 @@ template <int SEL> WB_INLINE int predict_loop(const Atoms &a, const PassParams &
   return fallback;
 }
 
+template <int SEL> WB_INLINE int predict_loop(const Atoms &a, const PassParams &p)
+{
+  predict_translation<SEL>(a, p);
+  return predict_rotation<SEL>(a, p);
+}
+
 // the corrector of the atoms SEL selects: drag and 2d constraint (as fix viscous,
 // viscous/sphere and enforce2d do in post_force, in that order), start jerk (SEL = START),
-// corrector, quaternion; CHECK: blow-up measures. TWOD is a template parameter and the
-// drag a per-atom mask (db = 0: none): GCC does not vectorise selects on a loop-invariant bool
+// corrector, quaternion; CHECK: blow-up measures. Translation and rotation in two loops as
+// the predictor; the translation's part of the measures goes to the rotation's loop in pt
+// (x + y + vx + vy, summed in the order of the finite test) and rv (squared runaway ratio).
+// TWOD is a template parameter and the drag a per-atom mask (db = 0: none): GCC does not
+// vectorise selects on a loop-invariant bool.
 template <int SEL, bool CHECK, bool TWOD>
-WB_INLINE Sums correct_loop(const Atoms &a, const PassParams &p, double dt2)
+WB_INLINE void correct_translation(const Atoms &a, const PassParams &p, double dt2,
+                                   double *__restrict pt, double *__restrict rv)
 {
-  double *__restrict X = a.x, *__restrict V = a.v, *__restrict W = a.omega, *__restrict Q = a.quat;
-  double *__restrict F = a.f, *__restrict T = a.torque;
+  double *__restrict X = a.x, *__restrict V = a.v, *__restrict F = a.f;
   double *__restrict SAX = a.s[AX], *__restrict SAY = a.s[AY], *__restrict SBX = a.s[BX],
-         *__restrict SBY = a.s[BY], *__restrict SCX = a.s[CX], *__restrict SCY = a.s[CY],
-         *__restrict STH = a.s[TH], *__restrict STA = a.s[TA], *__restrict STB = a.s[TB],
+         *__restrict SBY = a.s[BY], *__restrict SCX = a.s[CX], *__restrict SCY = a.s[CY];
+  const double *__restrict RM = a.rmass, *__restrict RAD = a.radius;
+  const int *__restrict M = a.mask;
+  const signed char *__restrict FL = a.flag;
+  const int n = a.n, gb = p.groupbit, db = p.damp ? p.damp_bit : 0;
+  const double gt = p.gamma_t, ftm2v = p.ftm2v;
+  const Coeffs k = p.k;
+#pragma omp simd
+  for (int i = 0; i < n; i++) {
+    const bool act = selected<SEL>(M[i], gb, SEL == EVERY ? FLAG_RUNNING : FL[i]);
+    const bool dmp = (M[i] & db) != 0;
+    const double f0 = F[3 * i], f1 = F[3 * i + 1], f2 = F[3 * i + 2];
+    const double vx0 = V[3 * i], vy0 = V[3 * i + 1], vz0 = V[3 * i + 2];
+    const double fx = dmp ? f0 - gt * vx0 : f0, fy = dmp ? f1 - gt * vy0 : f1;
+    const double fz = TWOD ? 0.0 : (dmp ? f2 - gt * vz0 : f2);
+    F[3 * i] = act ? fx : f0;
+    F[3 * i + 1] = act ? fy : f1;
+    F[3 * i + 2] = act ? fz : f2;
+    const double minv = ftm2v / RM[i];
+    const double ax = fx * minv, ay = fy * minv;
+    const double x0 = X[3 * i], y0 = X[3 * i + 1], z0 = X[3 * i + 2];
+    const double sx0 = SAX[i], sx1 = SBX[i], sx2 = SCX[i], sy0 = SAY[i], sy1 = SBY[i],
+                 sy2 = SCY[i];
+    double x = x0, y = y0, vx = vx0, vy = vy0;
+    double ax_ = sx0, bx = sx1, cx = sx2, ay_ = sy0, by = sy1, cy = sy2;
+    if (SEL == START) {
+      start_jerk(k, ax, x, vx, ax_, bx);
+      start_jerk(k, ay, y, vy, ay_, by);
+    }
+    correct(k, ax, x, vx, ax_, bx, cx);
+    correct(k, ay, y, vy, ay_, by, cy);
+    X[3 * i] = act ? x : x0;
+    X[3 * i + 1] = act ? y : y0;
+    X[3 * i + 2] = z0;
+    V[3 * i] = act ? vx : vx0;
+    V[3 * i + 1] = act ? vy : vy0;
+    V[3 * i + 2] = (act && TWOD) ? 0.0 : vz0;
+    SAX[i] = act ? ax_ : sx0;
+    SBX[i] = act ? bx : sx1;
+    SCX[i] = act ? cx : sx2;
+    SAY[i] = act ? ay_ : sy0;
+    SBY[i] = act ? by : sy1;
+    SCY[i] = act ? cy : sy2;
+    if (CHECK) {
+      pt[i] = ((x + y) + vx) + vy;
+      rv[i] = (vx * vx + vy * vy) * dt2 / (RAD[i] * RAD[i]);
+    }
+  }
+}
+
+template <int SEL, bool CHECK, bool TWOD>
+WB_INLINE Sums correct_rotation(const Atoms &a, const PassParams &p, double dt2,
+                                const double *__restrict pt, const double *__restrict rv)
+{
+  double *__restrict W = a.omega, *__restrict Q = a.quat, *__restrict T = a.torque;
+  double *__restrict STH = a.s[TH], *__restrict STA = a.s[TA], *__restrict STB = a.s[TB],
          *__restrict STC = a.s[TC];
   const double *__restrict RM = a.rmass, *__restrict RAD = a.radius;
   const int *__restrict M = a.mask;
   signed char *__restrict FL = a.flag;
   const int n = a.n, gb = p.groupbit, db = p.damp ? p.damp_bit : 0;
-  constexpr bool twod = TWOD;
-  const double gt = p.gamma_t, gr = p.gamma_r, ftm2v = p.ftm2v, inertia = p.inertia;
+  const double gr = p.gamma_r, ftm2v = p.ftm2v, inertia = p.inertia;
   const Coeffs k = p.k;
   int nonfinite = 0, fallback = 0;
   double runaway2 = 0.0;
@@ -127,53 +204,23 @@ WB_INLINE Sums correct_loop(const Atoms &a, const PassParams &p, double dt2)
   for (int i = 0; i < n; i++) {
     const bool act = selected<SEL>(M[i], gb, SEL == EVERY ? FLAG_RUNNING : FL[i]);
     const bool dmp = (M[i] & db) != 0;
-    const double f0 = F[3 * i], f1 = F[3 * i + 1], f2 = F[3 * i + 2];
     const double t0 = T[3 * i], t1 = T[3 * i + 1], t2 = T[3 * i + 2];
-    const double vx0 = V[3 * i], vy0 = V[3 * i + 1], vz0 = V[3 * i + 2];
     const double wx0 = W[3 * i], wy0 = W[3 * i + 1], w0 = W[3 * i + 2];
-    const double fx = dmp ? f0 - gt * vx0 : f0, fy = dmp ? f1 - gt * vy0 : f1;
     const double tz = dmp ? t2 - gr * w0 : t2;
-    const double fz = twod ? 0.0 : (dmp ? f2 - gt * vz0 : f2);
-    const double tx = twod ? 0.0 : (dmp ? t0 - gr * wx0 : t0);
-    const double ty = twod ? 0.0 : (dmp ? t1 - gr * wy0 : t1);
-    F[3 * i] = act ? fx : f0;
-    F[3 * i + 1] = act ? fy : f1;
-    F[3 * i + 2] = act ? fz : f2;
+    const double tx = TWOD ? 0.0 : (dmp ? t0 - gr * wx0 : t0);
+    const double ty = TWOD ? 0.0 : (dmp ? t1 - gr * wy0 : t1);
     T[3 * i] = act ? tx : t0;
     T[3 * i + 1] = act ? ty : t1;
     T[3 * i + 2] = act ? tz : t2;
     const double minv = ftm2v / RM[i];
-    const double ax = fx * minv, ay = fy * minv;
     const double at = tz * minv / (inertia * RAD[i] * RAD[i]);
-    const double x0 = X[3 * i], y0 = X[3 * i + 1], z0 = X[3 * i + 2];
-    const double sx0 = SAX[i], sx1 = SBX[i], sx2 = SCX[i], sy0 = SAY[i], sy1 = SBY[i],
-                 sy2 = SCY[i], th0 = STH[i], st0 = STA[i], st1 = STB[i], st2 = STC[i];
-    double x = x0, y = y0, vx = vx0, vy = vy0, w = w0, th = th0;
-    double ax_ = sx0, bx = sx1, cx = sx2, ay_ = sy0, by = sy1, cy = sy2;
-    double ta = st0, tb = st1, tc = st2;
-    if (SEL == START) {
-      start_jerk(k, ax, x, vx, ax_, bx);
-      start_jerk(k, ay, y, vy, ay_, by);
-      start_jerk(k, at, th, w, ta, tb);
-    }
-    correct(k, ax, x, vx, ax_, bx, cx);
-    correct(k, ay, y, vy, ay_, by, cy);
+    const double th0 = STH[i], st0 = STA[i], st1 = STB[i], st2 = STC[i];
+    double w = w0, th = th0, ta = st0, tb = st1, tc = st2;
+    if (SEL == START) start_jerk(k, at, th, w, ta, tb);
     correct(k, at, th, w, ta, tb, tc);
-    X[3 * i] = act ? x : x0;
-    X[3 * i + 1] = act ? y : y0;
-    X[3 * i + 2] = z0;
-    V[3 * i] = act ? vx : vx0;
-    V[3 * i + 1] = act ? vy : vy0;
-    V[3 * i + 2] = (act && twod) ? 0.0 : vz0;
-    W[3 * i] = (act && twod) ? 0.0 : wx0;
-    W[3 * i + 1] = (act && twod) ? 0.0 : wy0;
+    W[3 * i] = (act && TWOD) ? 0.0 : wx0;
+    W[3 * i + 1] = (act && TWOD) ? 0.0 : wy0;
     W[3 * i + 2] = act ? w : w0;
-    SAX[i] = act ? ax_ : sx0;
-    SBX[i] = act ? bx : sx1;
-    SCX[i] = act ? cx : sx2;
-    SAY[i] = act ? ay_ : sy0;
-    SBY[i] = act ? by : sy1;
-    SCY[i] = act ? cy : sy2;
     STH[i] = act ? th : th0;
     STA[i] = act ? ta : st0;
     STB[i] = act ? tb : st1;
@@ -181,10 +228,10 @@ WB_INLINE Sums correct_loop(const Atoms &a, const PassParams &p, double dt2)
     if (SEL == START) FL[i] = act ? (signed char) FLAG_RUNNING : FL[i];
     fallback += store_quat(Q, i, act, th);
     if (CHECK) {
-      const bool fin = std::fabs(x + y + vx + vy + w + th) <= DBL_MAX;    // isfinite
+      const bool fin = std::fabs((pt[i] + w) + th) <= DBL_MAX;    // isfinite of the sum
       nonfinite += (act && !fin) ? 1 : 0;
-      const double rv2 = (vx * vx + vy * vy) * dt2 / (RAD[i] * RAD[i]), rw2 = w * w * dt2;
-      const double r2 = (act && fin) ? (rv2 > rw2 ? rv2 : rw2) : 0.0;
+      const double rw2 = w * w * dt2;
+      const double r2 = (act && fin) ? (rv[i] > rw2 ? rv[i] : rw2) : 0.0;
       runaway2 = runaway2 > r2 ? runaway2 : r2;
     }
   }
@@ -193,6 +240,22 @@ WB_INLINE Sums correct_loop(const Atoms &a, const PassParams &p, double dt2)
   s.runaway2 = runaway2;
   s.fallback = fallback;
   return s;
+}
+
+// the check's per-atom values between the two loops (this thread's, grown as needed)
+double *check_scratch(int n)
+{
+  static thread_local std::vector<double> scratch;
+  if (scratch.size() < 2 * (size_t) n) scratch.resize(2 * (size_t) n);
+  return scratch.data();
+}
+
+template <int SEL, bool CHECK, bool TWOD>
+WB_INLINE Sums correct_loop(const Atoms &a, const PassParams &p, double dt2)
+{
+  double *pt = CHECK ? check_scratch(a.n) : nullptr, *rv = CHECK ? pt + a.n : nullptr;
+  correct_translation<SEL, CHECK, TWOD>(a, p, dt2, pt, rv);
+  return correct_rotation<SEL, CHECK, TWOD>(a, p, dt2, pt, rv);
 }
 
 WB_INLINE int count_start(const Atoms &a, int groupbit)
