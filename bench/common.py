@@ -287,10 +287,13 @@ def parse_log(text):
     return r
 
 
-def run_lmp(deck, name, np_=1, rss=True, timeout=1800, workdir=None, keep_out=False):
+def run_lmp(deck, name, np_=1, rss=True, timeout=None, workdir=None, keep_out=False):
     """Write deck to WORK/name.lmp, run it (np_ ranks), return the parsed log (+ max RSS,
     wall time; with np_ > 1 also rss_rank_mb, the max RSS of every rank, and cpu_rank_s,
-    its user + system time). The dump directory out_<name> is removed afterwards unless keep_out."""
+    its user + system time). The dump directory out_<name> is removed afterwards unless keep_out.
+    timeout (s): default WOODBEAM_BENCH_TIMEOUT or 1800 (a paper-size slow reference needs more)."""
+    if timeout is None:
+        timeout = float(os.environ.get("WOODBEAM_BENCH_TIMEOUT", "1800"))
     workdir = Path(workdir or WORK)
     workdir.mkdir(parents=True, exist_ok=True)
     inp = workdir / f"{name}.lmp"
