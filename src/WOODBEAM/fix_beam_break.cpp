@@ -26,7 +26,7 @@ using namespace WoodBeam;
 
 FixBeamBreak::FixBeamBreak(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), m_weibull(0.0), eps0(0.0), seed(0), bond(nullptr), nrupture(0.0),
-    npeel(0.0), energy_released(0.0), crit_local(0.0), crit_all(0.0), crit_stale(0), crit_every(0), want_max(0), thresh_stamp(-1), due(0), damage(nullptr), nbroken(nullptr), count(nullptr),
+    npeel(0.0), energy_released(0.0), crit_local(0.0), crit_all(0.0), crit_stale(0), crit_every(0), want_max(0), break_on(1), thresh_stamp(-1), due(0), damage(nullptr), nbroken(nullptr), count(nullptr),
     maxcount(0)
 {
   int have_weibull = 0, peel = 0, crush = 0;
@@ -194,6 +194,7 @@ void FixBeamBreak::post_force(int /*vflag*/)
     crit_local = bond->break_check_max();
     crit_stale = 1;
   }
+  if (!break_on) return;
   for (const BreakCandidate &c : cand) {
     const int i1 = c.i1, i2 = c.i2;
     // with newton_bond off a beam between two ranks is broken by both: record it once
@@ -299,6 +300,20 @@ void FixBeamBreak::refresh_local()
       for (int c = 0; c < NCOLS; c++) array_local[r][c] = events[(size_t) r * NCOLS + c];
   }
   size_local_rows = nrows;
+}
+
+/* ----------------------------------------------------------------------
+   fix_modify ID break yes|no
+------------------------------------------------------------------------- */
+
+int FixBeamBreak::modify_param(int narg, char **arg)
+{
+  if (strcmp(arg[0], "break") != 0) return 0;
+  if (narg < 2) utils::missing_cmd_args(FLERR, "fix_modify break", error);
+  if (strcmp(arg[1], "yes") == 0) break_on = 1;
+  else if (strcmp(arg[1], "no") == 0) break_on = 0;
+  else error->all(FLERR, "Fix beam/break: fix_modify break must be 'yes' or 'no', got {}", arg[1]);
+  return 2;
 }
 
 double FixBeamBreak::compute_vector(int n)

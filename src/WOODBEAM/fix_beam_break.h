@@ -33,6 +33,7 @@ class FixBeamBreak : public Fix {
   void setup_pre_force(int) override;
   void pre_force(int) override;
   void post_force(int) override;
+  int modify_param(int, char **) override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -61,6 +62,9 @@ class FixBeamBreak : public Fix {
   // due step (keyword criticality every), else at setup and on the run's last due step
   double crit_local, crit_all;
   int crit_stale, crit_every, want_max;
+  // fix_modify break no: criteria and criticality evaluated, nothing broken (a probe of a
+  // state, e.g. the elastic start's iteration); not in restart files (input sets it)
+  int break_on;
   // thresholds of the current bond list, rebuilt after each reneighboring:
   // 1/eps_d per bondlist entry (0: beam outside the group, never breaks), as the
   // bond style's force loop reads them (BreakCheckRequest)
