@@ -100,6 +100,12 @@ VARIANTS = {
     "elastic_c0.9_v0.03_dt0.0008": elastic(es_target=0.9, vel=0.03),
     "elastic_c0.9_v0.02_dt0.0008": elastic(es_target=0.9, vel=0.02),
     "elastic_c0.95_v0.02_dt0.0008": elastic(es_target=0.95, vel=0.02),
+    # the sequentially linear pre-load (es_breaks: static breaks while isolated), then vel
+    "sla_b8_v0.02_dt0.0008": dict(elastic(es_target=0.7, vel=0.02), es_breaks=8),
+    "sla_b8_v0.01_dt0.0008": dict(elastic(es_target=0.7, vel=0.01), es_breaks=8),
+    "sla_b8_v0.04_dt0.0008": dict(elastic(es_target=0.7, vel=0.04), es_breaks=8),
+    "sla_b8_v0.05_dt0.0008": dict(elastic(es_target=0.7, vel=0.05), es_breaks=8),
+    "sla_b8_v0.1_dt0.0008": dict(elastic(es_target=0.7, vel=0.1), es_breaks=8),
 }
 # the variant that is the decks' default at this size (marked in the plot)
 DECK_DEFAULT = {"default": "const_v0.1_dt0.0008", "large": "elastic_c0.7_v0.04_dt0.0008"}
@@ -134,27 +140,42 @@ def load_table(d, stem):
     return np.genfromtxt(d / "out" / f"{stem}_load_displacement.csv", delimiter=",", names=True)
 
 
-def case_key(deck, np_):
+def included_decks(commit=None):
+    """The text of every deck a run includes (examples/common/*.lmp), as in the work tree
+    or, with ``commit``, as at that git commit (the key of a run made with those decks)."""
+    if commit is None:
+        return "".join(f"{f.name}\n{f.read_text()}" for f in sorted(COMMON.glob("*.lmp")))
+    git = lambda *a: subprocess.run(["git", "-C", str(C.REPO), *a], check=True, capture_output=True,  # noqa: E731
+                                    text=True).stdout
+    rel = COMMON.relative_to(C.REPO).as_posix()
+    names = sorted(n for n in git("ls-tree", "--name-only", commit, f"{rel}/").split() if n.endswith(".lmp"))
+    return "".join(f"{Path(n).name}\n{git('show', f'{commit}:{n}')}" for n in names)
+
+
+def case_key(deck, np_, decks_at=None):
     """The cache key of a run: its deck without the history hook, the rank count and the
     text of every deck it includes (examples/common/*.lmp: a change of a default there
-    changes the run)."""
-    included = "".join(f"{f.name}\n{f.read_text()}" for f in sorted(COMMON.glob("*.lmp")))
-    text = deck.replace("variable hook_run index hookhistory\n", "") + f"np{np_}" + included
+    changes the run; ``decks_at``: their text at that commit, included_decks())."""
+    text = deck.replace("variable hook_run index hookhistory\n", "") + f"np{np_}" + included_decks(decks_at)
     return hashlib.sha1(text.encode()).hexdigest()[:12]
 
 
-def run_case(preset, size, seed, var, np_=1, fresh=False):
+def run_case(preset, size, seed, var, np_=1, fresh=False, decks_at=None):
     """Run (or read back) one case: peak, displacement at the peak, counts, broken set,
-    steps, wall and loop time, the dt the deck printed."""
+    steps, wall and loop time, the dt the deck printed. ``decks_at``: read back the run
+    made with the decks of that commit (it must be cached: this tree runs its own decks)."""
     # the decks' default grips (fix beam/grip; the specimen tool's default is tie bonds)
     data, _ = C.specimen(preset, f"{preset}_{size}", ["--size", size, "--grips", "fix"])
     deck = deck_text(preset, data.stem, seed, var)
-    key = case_key(deck, np_)
+    key = case_key(deck, np_, decks_at)
     d = C.WORK / "fracture" / f"{preset}_{size}" / key
     res = d / "result.json"
     if res.exists() and not fresh:
         # the peak from the kept table (its definition may have changed since the run)
         return {**json.loads(res.read_text()), **peak(load_table(d, data.stem))}
+    if decks_at is not None:
+        raise RuntimeError(f"no cached run {d} with the decks of {decks_at} ({preset} {size} seed {seed} {var}, "
+                           f"np {np_}): run it with a checkout of that commit")
     d.mkdir(parents=True, exist_ok=True)
     for ext in ("data", "json", "vars"):
         link = d / f"{data.stem}.{ext}"
@@ -177,10 +198,23 @@ def run_case(preset, size, seed, var, np_=1, fresh=False):
     r = dict(history_summary=history_summary(np.loadtxt(d / "out" / "history.txt", comments="#")),
              preset=preset, size=size, seed=seed, var={k: str(x) for k, x in var.items()}, np=np_,
              wall_s=wall, loop_s=sum(loops), loadavg_start=load0, loadavg_end=os.getloadavg(), steps=sum(steps), walls=sorted([list(k) + [m] for k, m in walls.items()]),
-             printed=[ln for ln in log.splitlines() if ln.startswith("WOODBEAM: pull protocol") or
-                      ln.startswith("WOODBEAM: dt")], **peak(ld))
+             printed=[ln for ln in log.splitlines() if ln.startswith(("WOODBEAM: pull protocol", "WOODBEAM: dt",
+                      "WOODBEAM: elastic start: static break", "WOODBEAM: elastic start: pre-loaded",
+                      "WOODBEAM: elastic start: the break"))], **peak(ld))
     res.write_text(json.dumps(r) + "\n")
     return r
+
+
+def cached_run(preset, size, seed, var, nps, commits):
+    """The first cached run of (preset, size, seed, var) over the rank counts ``nps`` and
+    the deck commits ``commits`` (run_case's decks_at)."""
+    for c in commits:
+        for n in nps:
+            try:
+                return run_case(preset, size, seed, var, n, decks_at=c)
+            except RuntimeError:
+                pass
+    raise RuntimeError(f"no cached run of {preset} {size} seed {seed} {var} with np {nps} and the decks of {commits}")
 
 
 def history_summary(h):
@@ -232,7 +266,7 @@ def summarise(runs, ref_runs):
     s = dict(wall_s=statistics.mean(r["wall_s"] for r in runs), loop_s=statistics.mean(r["loop_s"] for r in runs),
              steps=statistics.mean(r["steps"] for r in runs), per_seed=errs,
              peak_MPa=[r["peak_stress_MPa"] for r in runs], printed=runs[0]["printed"],
-             per_seed_run=[dict(seed=r["seed"], steps=r["steps"], loop_s=r["loop_s"], wall_s=r["wall_s"],
+             per_seed_run=[dict(seed=r["seed"], reference=r.get("reference"), steps=r["steps"], loop_s=r["loop_s"], wall_s=r["wall_s"],
                                 loadavg_start=r.get("loadavg_start"), first_break_disp_um=
                                 r["history_summary"]["first_break_disp_um"], peak_load_nN=r["peak_load_nN"],
                                 disp_at_peak_um=r["disp_at_peak_um"], ruptures=r["ruptures"], peels=r["peels"])
@@ -282,7 +316,8 @@ def parse_args(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--presets", nargs="+", default=["rt", "tr"])
     ap.add_argument("--size", default="default", choices=["default", "large"])
-    ap.add_argument("--reference", help="the slow reference (a variant) of the size: "
+    ap.add_argument("--reference", nargs="+", help="the slow reference (a variant) of the size, or several: "
+                    "with --reference-decks per seed the first cached one: "
                     + "; ".join(f"{k}: {list(v)}" for k, v in REFERENCES.items()) + " (default: the first)")
     ap.add_argument("--seeds", nargs="+", type=int, default=[4711, 1234, 777])
     ap.add_argument("--variants", nargs="+", default=list(VARIANTS), help=f"of {list(VARIANTS)}")
@@ -292,16 +327,27 @@ def parse_args(argv=None):
     ap.add_argument("--quick", action="store_true", help=f"RT, seed 4711, variants {QUICK}")
     ap.add_argument("--list", action="store_true", help="print the variants and exit")
     ap.add_argument("--no-reference", action="store_true", help="run the variants only (no errors)")
+    ap.add_argument("--reference-np", type=int, nargs="+", default=None,
+                    help="rank counts of the reference runs, the first cached one per seed (default --np; "
+                    "the errors do not depend on it beyond round-off)")
+    ap.add_argument("--reference-decks", nargs="+", default=None, metavar="COMMIT",
+                    help="read back the reference runs made with the decks (examples/common/*.lmp) of one of "
+                    "these commits (the first cached per seed), e.g. 6603963 636241c: after a change of the "
+                    "decks the references are not run again")
     ap.add_argument("--tag", default="", help="suffix of the result files (JSON, PNG)")
     a = ap.parse_args(argv)
     unknown = set(a.variants) - set(VARIANTS)
     if unknown:
         ap.error(f"unknown variants {sorted(unknown)}; known: {list(VARIANTS)}")
     refs = REFERENCES[a.size]
-    a.reference = a.reference or next(iter(refs))
-    if a.reference not in refs:
-        ap.error(f"--reference {a.reference}: the {a.size} size has {list(refs)}")
-    a.reference_variant = refs[a.reference]
+    a.reference = a.reference or [next(iter(refs))]
+    bad = [r for r in a.reference if r not in refs]
+    if bad:
+        ap.error(f"--reference {bad}: the {a.size} size has {list(refs)}")
+    if len(a.reference) > 1 and a.reference_decks is None:
+        ap.error("several --reference need --reference-decks (they are read back, the first cached per seed)")
+    a.reference_variants = [refs[r] for r in a.reference]
+    a.reference_variant = a.reference_variants[0]
     if a.quick:
         C.use_quick_results()
         a.presets, a.seeds, a.variants = ["rt"], a.seeds[:1], QUICK
@@ -311,12 +357,25 @@ def parse_args(argv=None):
 def run_all(a):
     """Every (preset, seed) reference and variant, a.jobs at once; slowest first."""
     ref = VARIANTS[a.reference_variant]
+    ref_np = a.reference_np or [a.np_]
     cases = [] if a.no_reference else [(p, s, "reference", ref) for p in a.presets for s in a.seeds]
     cases += [(p, s, n, VARIANTS[n]) for p in a.presets for n in a.variants for s in a.seeds]
     out = {}
     C.find_lmp()    # the binary's snapshot, once, before the threads
+
+    def one(p, s, n, var):
+        if n != "reference":
+            return run_case(p, a.size, s, var, a.np_, a.fresh)
+        if a.reference_decks is None:
+            return run_case(p, a.size, s, var, ref_np[0], a.fresh)
+        for name in a.reference_variants:
+            try:
+                return {**cached_run(p, a.size, s, VARIANTS[name], ref_np, a.reference_decks), "reference": name}
+            except RuntimeError as e:
+                err = e
+        raise err
     with ThreadPoolExecutor(max_workers=a.jobs) as ex:
-        futs = {c[:3]: ex.submit(run_case, c[0], a.size, c[1], c[3], a.np_, a.fresh) for c in cases}
+        futs = {c[:3]: ex.submit(one, *c) for c in cases}
         for (p, s, n), f in futs.items():
             r = f.result()
             C.log(f"  {p} seed {s} {n}: peak {r['peak_stress_MPa']:.4f} MPa at {r['disp_at_peak_um']:.3f} um, "
@@ -334,7 +393,8 @@ def main(argv=None):
     runs = run_all(a)
     if a.no_reference:
         return
-    result = dict(reference=a.reference_variant, reference_vars=VARIANTS[a.reference_variant], deck_default=DECK_DEFAULT[a.size], size=a.size, seeds=a.seeds, np=a.np_, jobs=a.jobs,
+    result = dict(reference=a.reference_variants, reference_vars=[VARIANTS[v] for v in a.reference_variants],
+                  reference_decks=a.reference_decks, reference_np=a.reference_np, deck_default=DECK_DEFAULT[a.size], size=a.size, seeds=a.seeds, np=a.np_, jobs=a.jobs,
                   variants={n: VARIANTS[n] for n in a.variants}, tests={},
                   note="wall_s: whole lmp process, `nice`, a.jobs runs at once on the shared machine")
     for p, by in runs.items():

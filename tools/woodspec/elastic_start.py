@@ -8,6 +8,11 @@ element of tools/beamref (frame.py, element.py; the small-displacement limit of 
 bond). Boundary conditions of tension.lmp: the left loading point held in x, y, the
 right one moved by 1 in x with y held, both free to rotate; every node free in the
 plane. The result is per atom (ux, uy, theta) per unit pull displacement.
+
+``--broken DUMP`` solves the damaged lattice of a sequentially linear pre-load: the walls
+fix beam/break broke (its crack dump, ``write_dump all local DUMP f_brk[*]``: ruptures and
+peels alike remove the wall) are left out of the data file's bonds. Which walls break
+is decided in LAMMPS only (fix beam/break); this module solves linear fields.
 """
 import json
 import os
@@ -17,11 +22,32 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .lammps_io import read_data
+from .events import ATOMS
+from .lammps_io import read_data, read_events
 from .nested_dissection import dof_order, node_order
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from beamref.frame import _global_stiffness_many  # noqa: E402  (the independent element, vectorised)
+
+
+def without_walls(data, pairs):
+    """A copy of ``data`` without the bonds between the atom-ID pairs ``pairs`` ((n, 2),
+    either order; every pair must be a bond of the file: ValueError otherwise)."""
+    b = data.get("bonds", np.zeros((0, 4), np.int64))
+    key = lambda a, c: np.minimum(a, c).astype(np.int64) * (1 << 32) + np.maximum(a, c)  # noqa: E731
+    gone = np.unique(key(pairs[:, 0], pairs[:, 1])) if len(pairs) else np.zeros(0, np.int64)
+    kb = key(b[:, 2], b[:, 3])
+    hit = np.isin(kb, gone)
+    missing = np.setdiff1d(gone, kb[hit])
+    if len(missing):
+        raise ValueError(f"{len(missing)} broken walls are not bonds of the data file, e.g. atoms "
+                         f"{missing[0] >> 32} {missing[0] & 0xFFFFFFFF}")
+    return {**data, "bonds": b[~hit]}
+
+
+def broken_pairs(dump):
+    """(n, 2) atom IDs of the walls in a crack dump of fix beam/break (its last snapshot)."""
+    return read_events(dump)[:, ATOMS].astype(np.int64)
 
 
 def beams(data, meta):
@@ -143,15 +169,26 @@ def main(argv=None):
                     help="stem of the atomfiles: _ux/_uy/_th.atom (unit pull), _dx/_dy/_dth.atom (drag offset)")
     ap.add_argument("--damp", type=float, nargs=2, default=(0.0, 0.0), metavar=("GAMMA", "GAMMA_ROT"),
                     help="fix gear damp of the lattice nodes (translation, rotation)")
+    ap.add_argument("--broken", default=None, metavar="DUMP",
+                    help="crack dump of fix beam/break (f_ID[*]): solve without these walls")
     a = ap.parse_args(argv)
     data = read_data(a.data)
+    nb = 0
+    if a.broken:
+        pairs = broken_pairs(a.broken)
+        data, nb = without_walls(data, pairs), len(pairs)
     with open(a.json or os.path.splitext(a.data)[0] + ".json") as fh:
         meta = json.load(fh)
-    u, d, k, kd = unit_pull(data, meta, a.damp)
+    try:
+        u, d, k, kd = unit_pull(data, meta, a.damp)
+    except ValueError as e:    # e.g. broken walls left a node or a piece unconnected
+        print(f"WOODBEAM: elastic start: no solution: {e}")
+        return 1
     ids = data["atoms"][:, 0].astype(np.int64)
     write_atomfiles(a.out, ids, u)
     write_atomfiles(a.out, ids, d, "drag offset per unit pull velocity", ("dx", "dy", "dth"))
-    print(f"WOODBEAM: elastic start: unit pull solved for {len(u)} atoms, stiffness {k:.6g} nN/um, "
+    print(f"WOODBEAM: elastic start: unit pull solved for {len(u)} atoms"
+          + (f" without {nb} broken walls" if a.broken else "") + f", stiffness {k:.6g} nN/um, "
           f"drag offset of the pull load {kd:.6g} nN per um/us")
     return 0
 
