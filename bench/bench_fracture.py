@@ -52,6 +52,7 @@ COMMON = C.REPO / "examples" / "common"
 # steps; not yet run against the elastic ones)
 REFERENCES = {"default": {"constant": "const_v0.025_dt0.0008"},
               "large": {"elastic": "elastic_c0.7_v0.01_dt0.0008", "elastic_c0.9": "elastic_c0.9_v0.01_dt0.0008",
+                        "elastic_n1M": "elastic_c0.7_v0.01_dt0.0008_n1M",
                         "constant": "const_v0.01_dt0.0008"}}
 def elastic(es_target, vel):
     """The elastic start (es_drag yes, dt 0.0008) with its pre-load criticality and pull rate."""
@@ -94,6 +95,8 @@ VARIANTS = {
     "elastic_c0.7_v0.025_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.025, dt=0.0008),
     # large size: the pre-load closer to the first break, the damage phase slower
     "elastic_c0.7_v0.01_dt0.0008": elastic(es_target=0.7, vel=0.01),
+    # the same with room for seed 1234 (fracture at ~7.6 um: ~650 000 steps at 0.01)
+    "elastic_c0.7_v0.01_dt0.0008_n1M": dict(elastic(es_target=0.7, vel=0.01), nsteps_max=1000000),
     "elastic_c0.9_v0.01_dt0.0008": elastic(es_target=0.9, vel=0.01),
     "elastic_c0.7_v0.04_dt0.0008": elastic(es_target=0.7, vel=0.04),
     "elastic_c0.9_v0.04_dt0.0008": elastic(es_target=0.9, vel=0.04),
@@ -211,9 +214,13 @@ def cached_run(preset, size, seed, var, nps, commits):
     for c in commits:
         for n in nps:
             try:
-                return run_case(preset, size, seed, var, n, decks_at=c)
+                r = run_case(preset, size, seed, var, n, decks_at=c)
             except RuntimeError:
-                pass
+                continue
+            # a run stopped by nsteps_max (the deck's 200 000 unless the variant sets it)
+            # did not reach final failure: no reference
+            if r["steps"] < int(var.get("nsteps_max", 200000)):
+                return r
     raise RuntimeError(f"no cached run of {preset} {size} seed {seed} {var} with np {nps} and the decks of {commits}")
 
 

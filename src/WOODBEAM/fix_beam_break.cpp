@@ -184,8 +184,6 @@ void FixBeamBreak::post_force(int /*vflag*/)
   if (!due) return;
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
-  tagint *tag = atom->tag;
-  double **x = atom->x;
   double local[3] = {0.0, 0.0, 0.0};    // ruptures, peels, energy (counted once per beam)
   // the beams the force loop found breaking, with its decision of the mechanism
   const std::vector<BreakCandidate> &cand = bond->break_candidates();
@@ -194,19 +192,20 @@ void FixBeamBreak::post_force(int /*vflag*/)
     crit_local = bond->break_check_max();
     crit_stale = 1;
   }
-  if (!break_on) return;
+  if (!break_on) {
+    // a probe: the beams that would break, listed (once per beam), none broken
+    probes.clear();
+    for (const BreakCandidate &c : cand)
+      if (newton_bond || c.i1 < nlocal) record(c, probes);
+    refresh_local();
+    return;
+  }
   for (const BreakCandidate &c : cand) {
-    const int i1 = c.i1, i2 = c.i2;
     // with newton_bond off a beam between two ranks is broken by both: record it once
-    if (newton_bond || i1 < nlocal) {
+    if (newton_bond || c.i1 < nlocal) {
       local[c.mechanism == BREAK_RUPTURE ? 0 : 1] += 1.0;
       local[2] += c.energy;
-      const double rec[NCOLS] = {(double) update->ntimestep,
-                                 update->atime + (update->ntimestep - update->atimestep) * update->dt,
-                                 (double) tag[i1], (double) tag[i2], (double) c.mechanism,
-                                 0.5 * (x[i1][0] + x[i2][0]), 0.5 * (x[i1][1] + x[i2][1]),
-                                 c.strain, c.phi_i, c.phi_j, threshold(tag[i1], tag[i2]), c.measure, c.N, c.energy};
-      events.insert(events.end(), rec, rec + NCOLS);
+      record(c, events);
     }
     bond->break_bond(c.bond);
     inv_eps[c.bond] = 0.0;    // broken: out of the criteria (and of the criticality)
@@ -224,6 +223,19 @@ void FixBeamBreak::post_force(int /*vflag*/)
   atom->nbonds -= (bigint) (all[0] + all[1]);
   update_damage(&cand);
   refresh_local();
+}
+
+void FixBeamBreak::record(const BreakCandidate &c, std::vector<double> &rows) const
+{
+  tagint *tag = atom->tag;
+  double **x = atom->x;
+  const int i1 = c.i1, i2 = c.i2;
+  const double rec[NCOLS] = {(double) update->ntimestep,
+                             update->atime + (update->ntimestep - update->atimestep) * update->dt,
+                             (double) tag[i1], (double) tag[i2], (double) c.mechanism,
+                             0.5 * (x[i1][0] + x[i2][0]), 0.5 * (x[i1][1] + x[i2][1]),
+                             c.strain, c.phi_i, c.phi_j, threshold(tag[i1], tag[i2]), c.measure, c.N, c.energy};
+  rows.insert(rows.end(), rec, rec + NCOLS);
 }
 
 /* ----------------------------------------------------------------------
@@ -291,13 +303,15 @@ void FixBeamBreak::unpack_reverse_comm(int n, int *list, double *buf)
 
 void FixBeamBreak::refresh_local()
 {
-  const int nrows = (int) (events.size() / NCOLS);
+  // break no: the beams of the last probe; else the events
+  const std::vector<double> &rows = break_on ? events : probes;
+  const int nrows = (int) (rows.size() / NCOLS);
   memory->destroy(array_local);
   array_local = nullptr;
   if (nrows > 0) {
     memory->create(array_local, nrows, NCOLS, "beam/break:array_local");
     for (int r = 0; r < nrows; r++)
-      for (int c = 0; c < NCOLS; c++) array_local[r][c] = events[(size_t) r * NCOLS + c];
+      for (int c = 0; c < NCOLS; c++) array_local[r][c] = rows[(size_t) r * NCOLS + c];
   }
   size_local_rows = nrows;
 }
@@ -313,6 +327,8 @@ int FixBeamBreak::modify_param(int narg, char **arg)
   if (strcmp(arg[1], "yes") == 0) break_on = 1;
   else if (strcmp(arg[1], "no") == 0) break_on = 0;
   else error->all(FLERR, "Fix beam/break: fix_modify break must be 'yes' or 'no', got {}", arg[1]);
+  probes.clear();
+  refresh_local();
   return 2;
 }
 

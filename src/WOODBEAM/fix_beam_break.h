@@ -63,8 +63,11 @@ class FixBeamBreak : public Fix {
   double crit_local, crit_all;
   int crit_stale, crit_every, want_max;
   // fix_modify break no: criteria and criticality evaluated, nothing broken (a probe of a
-  // state, e.g. the elastic start's iteration); not in restart files (input sets it)
+  // state, e.g. the elastic start's iteration); not in restart files (input sets it).
+  // probes: the records of the beams that met a criterion at the last checked step with
+  // break no (the local array while break no)
   int break_on;
+  std::vector<double> probes;
   // thresholds of the current bond list, rebuilt after each reneighboring:
   // 1/eps_d per bondlist entry (0: beam outside the group, never breaks), as the
   // bond style's force loop reads them (BreakCheckRequest)
@@ -90,6 +93,7 @@ class FixBeamBreak : public Fix {
   void build_thresholds();
   void update_damage(const std::vector<WoodBeam::BreakCandidate> *fresh);
   void refresh_local();
+  void record(const WoodBeam::BreakCandidate &, std::vector<double> &) const;
 };
 
 }    // namespace LAMMPS_NS
