@@ -103,12 +103,13 @@ VARIANTS = {
     "elastic_c0.9_v0.03_dt0.0008": elastic(es_target=0.9, vel=0.03),
     "elastic_c0.9_v0.02_dt0.0008": elastic(es_target=0.9, vel=0.02),
     "elastic_c0.95_v0.02_dt0.0008": elastic(es_target=0.95, vel=0.02),
-    # the sequentially linear pre-load (es_breaks: static breaks while isolated), then vel
-    "sla_b8_v0.02_dt0.0008": dict(elastic(es_target=0.7, vel=0.02), es_breaks=8),
-    "sla_b8_v0.01_dt0.0008": dict(elastic(es_target=0.7, vel=0.01), es_breaks=8),
-    "sla_b8_v0.04_dt0.0008": dict(elastic(es_target=0.7, vel=0.04), es_breaks=8),
-    "sla_b8_v0.05_dt0.0008": dict(elastic(es_target=0.7, vel=0.05), es_breaks=8),
-    "sla_b8_v0.1_dt0.0008": dict(elastic(es_target=0.7, vel=0.1), es_breaks=8),
+    # the sequentially linear pre-load (es_breaks: isolated breaks static), then es_target and vel
+    "sla_c0.9_v0.02_dt0.0008": dict(elastic(es_target=0.9, vel=0.02), es_breaks=8),
+    "sla_c0.95_v0.02_dt0.0008": dict(elastic(es_target=0.95, vel=0.02), es_breaks=8),
+    "sla_c0.95_v0.01_dt0.0008": dict(elastic(es_target=0.95, vel=0.01), es_breaks=8),
+    "sla_c0.95_v0.04_dt0.0008": dict(elastic(es_target=0.95, vel=0.04), es_breaks=8),
+    "sla_c0.95_v0.05_dt0.0008": dict(elastic(es_target=0.95, vel=0.05), es_breaks=8),
+    "sla_c0.95_v0.1_dt0.0008": dict(elastic(es_target=0.95, vel=0.1), es_breaks=8),
 }
 # the variant that is the decks' default at this size (marked in the plot)
 DECK_DEFAULT = {"default": "const_v0.1_dt0.0008", "large": "elastic_c0.7_v0.04_dt0.0008"}

@@ -160,6 +160,17 @@ def write_atomfiles(stem, ids, u, what="per unit pull displacement", names=("ux"
             np.savetxt(fh, np.column_stack([ids, u[:, k]]), fmt="%d %.12e")
 
 
+def write_walls_off(stem, pairs):
+    """STEM_off.lmp / STEM_on.lmp: per wall (atom IDs a b) a group of its two atoms and
+    delete_bonds multi (off) / multi undo (a group of the walls' atoms together could hold other
+    bonds between them; one of two atoms holds only their wall)."""
+    for name, how in (("off", ""), ("on", " undo")):
+        with open(f"{stem}_{name}.lmp", "w") as fh:
+            fh.write(f"# woodspec elastic_start: {len(pairs)} walls {name}\n")
+            for a, b in pairs:
+                fh.write(f"group es_wall id {a} {b}\ndelete_bonds es_wall multi{how}\ngroup es_wall delete\n")
+
+
 def main(argv=None):
     import argparse
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -169,14 +180,21 @@ def main(argv=None):
                     help="stem of the atomfiles: _ux/_uy/_th.atom (unit pull), _dx/_dy/_dth.atom (drag offset)")
     ap.add_argument("--damp", type=float, nargs=2, default=(0.0, 0.0), metavar=("GAMMA", "GAMMA_ROT"),
                     help="fix gear damp of the lattice nodes (translation, rotation)")
-    ap.add_argument("--broken", default=None, metavar="DUMP",
-                    help="crack dump of fix beam/break (f_ID[*]): solve without these walls")
+    ap.add_argument("--broken", nargs="+", default=None, metavar="DUMP",
+                    help="crack dumps of fix beam/break (f_ID[*]: its events, or with break no the walls "
+                    "of a probe): solve without these walls")
+    ap.add_argument("--walls-off", default=None, metavar="STEM",
+                    help="also write STEM_off.lmp / STEM_on.lmp: LAMMPS commands that turn the walls of the "
+                    "last --broken dump off and on again (delete_bonds off / undo)")
     a = ap.parse_args(argv)
     data = read_data(a.data)
     nb = 0
     if a.broken:
-        pairs = broken_pairs(a.broken)
-        data, nb = without_walls(data, pairs), len(pairs)
+        lists = [broken_pairs(f) for f in a.broken]
+        pairs = np.concatenate(lists)
+        data, nb = without_walls(data, pairs), len(np.unique(np.sort(pairs, axis=1), axis=0))
+        if a.walls_off:
+            write_walls_off(a.walls_off, lists[-1])
     with open(a.json or os.path.splitext(a.data)[0] + ".json") as fh:
         meta = json.load(fh)
     try:
