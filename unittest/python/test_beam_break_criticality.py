@@ -23,7 +23,8 @@ TOOL_ARGS = ["--length", "0.6", "--width", "0.3", "--notch-depth", "0.075", "--n
 SEED, EPS0, M_WB, P2, P1 = 4711, 0.0055, 6.0, 2.0, 5.0e3
 EVERY, STEPS = 200, 3000
 
-DECK = """units micro
+# the specimen and its breakable group (shared with test_beam_break_probe.py)
+SETUP = """units micro
 dimension 2
 boundary s s p
 atom_style bpm/sphere
@@ -37,7 +38,8 @@ group lattice type 1
 region gauge block $(0.15*v_length_um) $(0.85*v_length_um) INF INF INF INF
 group gauge region gauge
 group breakable intersect lattice gauge
-group left id ${{lp_left}}
+"""
+DECK = SETUP + """group left id ${{lp_left}}
 group right id ${{lp_right}}
 fix nve all nve/bpm/sphere disc
 fix hold left setforce 0.0 0.0 0.0
@@ -90,13 +92,18 @@ def run(d, np_):
     return crit, nodes, beams
 
 
-@pytest.fixture(scope="module")
-def runs(tmp_path_factory):
-    root = tmp_path_factory.mktemp("crit")
+def make_spec(root):
+    """The small notched RT specimen in root: spec.data, spec.json, spec.vars."""
     subprocess.run(["/usr/bin/python3", str(REPO / "tools" / "woodspec_cli.py"), "rt", *TOOL_ARGS, "-o",
                     str(root / "spec.data"), "--json", str(root / "spec.json")], check=True, stdout=subprocess.DEVNULL)
     subprocess.run(["/usr/bin/python3", str(REPO / "examples" / "common" / "spec_vars.py"), str(root / "spec.json"),
                     str(root / "spec.vars")], check=True)
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    root = tmp_path_factory.mktemp("crit")
+    make_spec(root)
     out = {}
     for key, np_, mode in ((1, 1, "every"), (2, 2, "every"), ("end", 1, "end")):
         d = root / f"np{key}"

@@ -14,25 +14,11 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import LMP, MPI_ENV, REPO
-from test_beam_break_criticality import EPS0, M_WB, P1, P2, SEED, TOOL_ARGS, reference, spec_vars
+from conftest import LMP, MPI_ENV
+from test_beam_break_criticality import EPS0, M_WB, P1, P2, SEED, SETUP, make_spec, reference, spec_vars
 from woodspec.lammps_io import read_dump, read_events
 
-DECK = """units micro
-dimension 2
-boundary s s p
-atom_style bpm/sphere
-atom_modify map array sort 0 0.0
-special_bonds lj/coul 0.0 1.0 1.0
-bond_style timoshenko
-read_data spec.data
-include spec.vars
-comm_modify vel yes cutoff ${{ghost_cut}}
-group lattice type 1
-region gauge block $(0.15*v_length_um) $(0.85*v_length_um) INF INF INF INF
-group gauge region gauge
-group breakable intersect lattice gauge
-fix nve all nve/bpm/sphere disc
+DECK = SETUP + """fix nve all nve/bpm/sphere disc
 fix brk breakable beam/break weibull {m} {eps0} {seed} p2 {p2} peel {p1} ${{peel_area}} ${{ring_angle}}
 compute nb all nbond/atom
 compute nbsum all reduce sum c_nb
@@ -44,6 +30,7 @@ displace_atoms all move v_dx 0.0 0.0 units box
 fix_modify brk break no
 run 0 post no
 print "PROBE $(f_brk[5]:%.17g) $(f_brk[3]) $(c_nbsum) ${{nb0}}"
+write_dump all local probe.dump f_brk[*]
 write_dump breakable beam beams.dump atom1 atom2 strain phi_i phi_j N modify format float %.17g
 write_dump all custom nodes.dump id x y modify format float %.17g sort id
 run 0 post no
@@ -70,10 +57,7 @@ def lmp(d, deck):
 @pytest.fixture(scope="module")
 def spec(tmp_path_factory):
     d = tmp_path_factory.mktemp("probe")
-    subprocess.run(["/usr/bin/python3", str(REPO / "tools" / "woodspec_cli.py"), "rt", *TOOL_ARGS, "-o",
-                    str(d / "spec.data"), "--json", str(d / "spec.json")], check=True, stdout=subprocess.DEVNULL)
-    subprocess.run(["/usr/bin/python3", str(REPO / "examples" / "common" / "spec_vars.py"), str(d / "spec.json"),
-                    str(d / "spec.vars")], check=True)
+    make_spec(d)
     return d
 
 
@@ -96,8 +80,10 @@ def test_break_no_probes_and_break_yes_breaks_the_same_beams(spec):
     beams = read_dump(spec / "beams.dump")[0].data
     m = measures(beams, xy, v["ring_angle"], v["peel_area"])
     assert c == pytest.approx(m.max(), rel=1e-9)
-    over = {(int(a), int(b)) for (a, b), x in zip(beams[:, :2], m) if x >= 1.0}
+    over = {tuple(sorted((int(a), int(b)))) for (a, b), x in zip(beams[:, :2], m) if x >= 1.0}
     assert 0 < len(over) < len(beams)    # some beams, not all: the test can tell them apart
+    # the probe list: the beams that would break, none broken
+    assert {tuple(sorted(map(int, r))) for r in read_events(spec / "probe.dump")[:, 2:4]} == over
     cb, nb, nbonds_after = printed(p.stdout, "BREAK")
     assert cb == c and nb == len(over)
     assert nbonds_after == nbonds0 - 2 * len(over)    # nbond/atom counts a beam at both atoms
