@@ -33,6 +33,11 @@ def sig3(x):
     return f"{x:.{d}f}" if d >= 0 else str(int(round(x, d)))
 
 
+# rows of the start transient (the CSV has a row every 100 steps): the elastic start's
+# linear pre-load sheds its excess load within ~250 steps
+START_ROWS = 3
+
+
 def peak(ld):
     """Peak of a tension load-displacement table (structured array of the CSV): the row of
     the largest load_nN from the first broken wall on (none broken: of all rows) gives the
@@ -40,8 +45,13 @@ def peak(ld):
     walls by mechanism. Before the first break the load only rises with the pull, except
     for a start transient: the elastic start's first row is the linear pre-load, whose
     load the corotational beams shed within a few hundred steps (5 % at criticality 0.7,
-    7 % at 0.95 on the paper-size RT), above the fracture peak from es_target ~0.95 on."""
+    7 % at 0.95 on the paper-size RT), above the fracture peak from es_target ~0.95 on.
+    The walls the sequentially linear pre-load broke statically are broken in that first
+    row already: the rows of the transient (START_ROWS, 300 steps) are never the peak of a
+    run with broken walls."""
     broken = (ld["ruptures"] + ld["peels"]) > 0
+    if len(ld) > START_ROWS:
+        broken[:START_ROWS] = False
     load = np.where(broken, ld["load_nN"], -np.inf) if broken.any() else ld["load_nN"]
     ip = int(np.argmax(load))
     return dict(peak_load_nN=float(ld["load_nN"][ip]), peak_stress_MPa=float(ld["stress_MPa"][ip]),

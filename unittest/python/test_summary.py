@@ -58,6 +58,11 @@ def test_peak_from_first_break():
     assert (pk["ruptures"], pk["peels"]) == (900, 90)
     pk = summary.peak(_ld([r[:3] + (0, 0) + r[5:] for r in rows]))
     assert (pk["peak_load_nN"], pk["disp_at_peak_um"]) == (1.0e6, 5.0)
+    # walls broken statically in the pre-load (es_breaks): broken from the first row on,
+    # the transient rows (summary.START_ROWS) are still not the peak
+    static = [r[:3] + (2, 0) + r[5:] if r[3] == 0 else r for r in rows]
+    pk = summary.peak(_ld(static))
+    assert (pk["peak_load_nN"], pk["disp_at_peak_um"]) == (9.7e5, 5.3)
 
 
 def test_tension_summary(tmp_path):
