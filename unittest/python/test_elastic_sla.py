@@ -50,8 +50,8 @@ def test_isolated_break_static_avalanche_dynamic_to_failure(sla):
     probes = [(int(k), float(x), float(c)) for k, x, c in PROBE.findall(log)]
     static = [(int(k), int(n), float(x)) for k, n, x in STATIC.findall(log)]
     assert len(probes) == 2 and len(static) == 1, log[-3000:]
-    assert probes[0][2] < 0.95 and static[0][1] >= 1     # isolated: broken statically
-    assert probes[1][1] > probes[0][1] and probes[1][2] >= 0.95    # the next would start an avalanche
+    assert probes[0][2] < 0.8 and static[0][1] >= 1     # isolated: broken statically
+    assert probes[1][1] > probes[0][1] and probes[1][2] >= 0.8    # the next would start an avalanche
     assert re.search(r"^WOODBEAM: elastic start: break 2 is not isolated", log, re.M)
     s, c = map(float, PRELOADED.search(log).groups())
     assert abs(c - 0.9) <= 0.9 * 0.01 and probes[0][1] <= s < probes[1][1]
