@@ -75,10 +75,14 @@ def tension_runs(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("ex")
     root = copy_examples(tmp, [f"{c}_tension" for c in TENSION])
     out = {}
+    # RT's default elastic start pre-loads to criticality 0.95 and breaks isolated walls
+    # statically (test_elastic_sla.py): the rise these tests check (linear, quasi-static)
+    # would be a few rows; here it starts from criticality 0.7 without static breaks
+    rise = {"rt": "variable es_target index 0.7\nvariable es_breaks index 0\n"}
     for c in TENSION:
         d = root / f"{c}_tension"
-        (d / "in.small").write_text(
-            f'variable spec index {c}_small\nvariable tool_args index "{SMALL}"\ninclude in.{c}_tension\n')
+        (d / "in.small").write_text(f'variable spec index {c}_small\nvariable tool_args index "{SMALL}"\n'
+                                    + rise.get(c, "") + f"include in.{c}_tension\n")
         out[c] = (d, _run(d, "in.small"))
     return out
 
