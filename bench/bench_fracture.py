@@ -114,7 +114,7 @@ VARIANTS = {
     "sla_c0.9_v0.05_dt0.0008": dict(elastic(es_target=0.9, vel=0.05), es_breaks=8),
 }
 # the variant that is the decks' default at this size (marked in the plot)
-DECK_DEFAULT = {"default": "const_v0.1_dt0.0008", "large": "sla_c0.95_v0.02_dt0.0008"}
+DECK_DEFAULT = {"default": "const_v0.1_dt0.0008", "large": "sla_c0.9_v0.02_dt0.0008"}
 QUICK = ["const_v0.1_dt0.0016", "adapt_f2_r13_v0.05_dt0.0016"]
 
 
