@@ -12,12 +12,13 @@ import json
 import sys
 from pathlib import Path
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
-from matplotlib.colors import LinearSegmentedColormap, Normalize  # noqa: E402
+import numpy as np
+# the Figure API with the Agg canvas, not pyplot: pyplot's import and figure manager
+# cost ~0.3 s of the main job's ~2 s of plotting (no window is ever opened)
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import LineCollection
+from matplotlib.colors import LinearSegmentedColormap, Normalize
+from matplotlib.figure import Figure
 
 import summary  # noqa: E402  (same folder)
 from crack_metrics import bond_thickness  # noqa: E402  (same folder)
@@ -26,9 +27,20 @@ from woodspec import events as E  # noqa: E402
 from woodspec.lammps_io import read_data, read_dump, read_events  # noqa: E402
 
 
+# zlib level 1 instead of 6: the same pixels, ~2x faster to write, ~1.3x larger files
+PNG_FAST = {"compress_level": 1}
+
+
+def new_figure(size):
+    """A figure of `size` inches on the Agg canvas and its one axes."""
+    fig = Figure(figsize=size)
+    FigureCanvasAgg(fig)
+    return fig, fig.add_subplot()
+
+
 def plot_load(spec, out, title):
     d = np.genfromtxt(out / f"{spec}_load_displacement.csv", delimiter=",", names=True)
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, ax = new_figure((6, 4))
     ax.plot(d["disp_um"], d["stress_MPa"], "k-")
     ax.set_xlabel("displacement of the loading points (um)")
     ax.set_ylabel("nominal stress load/(width x depth) (MPa)")
@@ -40,7 +52,7 @@ def plot_load(spec, out, title):
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
     png = out / f"{spec}_load_displacement.png"
-    fig.savefig(png, dpi=120)
+    fig.savefig(png, dpi=120, pil_kwargs=PNG_FAST)
     return png
 
 
@@ -89,7 +101,7 @@ def plot_cracks(spec, out, data, title, meta=None):
     meta = meta or json.loads(Path(data).with_suffix(".json").read_text())
     mech = broken_mechanism(bonds, read_events(out / "cracks.final.dump"))
     seg = final_segments(out, bonds)
-    fig, ax = plt.subplots(figsize=(10, 5.5))
+    fig, ax = new_figure((10, 5.5))
     draw_rings(fig, ax, seg, bonds, meta, mech)
     for m, c, lab in ((E.RUPTURE, "red", "wall rupture"), (E.PEEL, "blue", "peeling")):
         sel = mech == m
@@ -102,7 +114,7 @@ def plot_cracks(spec, out, data, title, meta=None):
     ax.set_title(f"{title}\nbroken cell walls at the end of the run", fontsize=10)
     fig.tight_layout()
     png = out / f"{spec}_cracks.png"
-    fig.savefig(png, dpi=150)
+    fig.savefig(png, dpi=150, pil_kwargs=PNG_FAST)
     return png
 
 

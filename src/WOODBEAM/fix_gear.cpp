@@ -93,7 +93,8 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gflag(nullptr), inertia(0.5), check_every(100),
     start_mode(START_ZERO), omega_max_user(0.0), omega_max(0.0), dtcrit(0.0),
     omega_source("none"), ftm2v(1.0), damp_flag(0), gamma_t(0.0), gamma_r(0.0),
-    damp_group(nullptr), damp_groupbit(0), flag2d(0), rotation_exact(0), isa_logged(0)
+    damp_group(nullptr), damp_groupbit(0), flag2d(0), rotation_exact(0), isa_logged(0),
+    maybe_new(1), maybe_start(1)
 {
   for (auto &g : gstate) g = nullptr;
   if (domain->dimension != 2)
@@ -281,6 +282,8 @@ void FixGear::reset_dt()
 
 void FixGear::setup(int /*vflag*/)
 {
+  // between runs atoms may have joined the group or been read from a restart
+  maybe_new = maybe_start = 1;
   sync_theta_with_quat();
   stability_estimate();
   // as fix viscous, viscous/sphere and enforce2d do in their setup(): the forces of the
@@ -374,9 +377,16 @@ void FixGear::initial_integrate(int /*vflag*/)
   int *mask = atom->mask;
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
-  // atoms new to the fix start from their forces (the first step of a run, created atoms)
-  for (int i = 0; i < nlocal; i++)
-    if ((mask[i] & groupbit) && gflag[i] == 0) init_atom(i);
+  // atoms new to the fix start from their forces (the first step of a run, created atoms);
+  // a dynamic group can gain atoms in any step
+  if (maybe_new || group->dynamic[igroup]) {
+    for (int i = 0; i < nlocal; i++)
+      if ((mask[i] & groupbit) && gflag[i] == Gear::FLAG_NEW) {
+        init_atom(i);
+        if (gflag[i] == Gear::FLAG_START) maybe_start = 1;
+      }
+    maybe_new = 0;
+  }
   if (nlocal == 0) return;
   Gear::predict_atoms(atoms_of(nlocal), pass_params());
 }
@@ -411,8 +421,10 @@ template <bool CHECK> void FixGear::correct_all(double *local)
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
   if (nlocal == 0) return;
-  const Gear::BlowupMeasures m =
-      Gear::correct_atoms(atoms_of(nlocal), pass_params(), CHECK, update->dt * update->dt);
+  Gear::PassParams p = pass_params();
+  p.maybe_start = maybe_start || group->dynamic[igroup];
+  const Gear::BlowupMeasures m = Gear::correct_atoms(atoms_of(nlocal), p, CHECK, update->dt * update->dt);
+  maybe_start = 0;    // the corrector ran the start jerk of every FLAG_START atom
   if (CHECK) {
     local[0] = m.nonfinite;
     local[1] = m.runaway2;
@@ -579,6 +591,14 @@ void FixGear::set_arrays(int i)
 {
   for (auto &g : gstate) g[i] = 0.0;
   gflag[i] = WoodBeam::Gear::FLAG_NEW;
+  maybe_new = 1;
+}
+
+// an atom that is not running yet (arrived, read from a restart): scan in the next step
+void FixGear::note_flag(signed char flag)
+{
+  if (flag == WoodBeam::Gear::FLAG_NEW) maybe_new = 1;
+  if (flag == WoodBeam::Gear::FLAG_START) maybe_start = 1;
 }
 
 int FixGear::pack_exchange(int i, double *buf)
@@ -592,6 +612,7 @@ int FixGear::unpack_exchange(int nlocal, double *buf)
 {
   for (int k = 0; k < NVAL; k++) gstate[k][nlocal] = buf[k];
   gflag[nlocal] = (signed char) buf[FLAG];
+  note_flag(gflag[nlocal]);
   return NSTATE;
 }
 
@@ -609,6 +630,7 @@ void FixGear::unpack_restart(int nlocal, int nth)
   const double *v = WoodBeam::restart_values(atom->extra[nlocal], nth);
   for (int k = 0; k < NVAL; k++) gstate[k][nlocal] = v[k];
   gflag[nlocal] = (signed char) v[NVAL];
+  note_flag(gflag[nlocal]);
 }
 
 int FixGear::size_restart(int /*nlocal*/)

@@ -70,12 +70,17 @@ class FixGear : public Fix {
   int flag2d;                // 1 = zero v_z, f_z, omega_x,y, torque_x,y (fix enforce2d)
   int rotation_exact;        // 1 = quaternion from libm cos/sin of theta (reference), 0 = series
   int isa_logged;            // 1: the passes' instruction-set level is in the log
+  // 1: a local atom of the group may be FLAG_NEW (initial_integrate scans for it) or
+  // FLAG_START (the corrector counts them): set where such atoms can appear (setup, new
+  // and arriving atoms), so that a running step does not scan all atoms for them
+  int maybe_new, maybe_start;
 
   WoodBeam::Gear::Atoms atoms_of(int nlocal) const;
   WoodBeam::Gear::PassParams pass_params() const;
   int parse_keyword(int, int, char **);
   int parse_damp(int, int, char **);
   void init_atom(int);
+  void note_flag(signed char);
   void damp_and_2d();
   void stability_estimate();
   void sync_theta_with_quat();

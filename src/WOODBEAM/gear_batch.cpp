@@ -276,7 +276,7 @@ WB_INLINE int predict_of(const Atoms &a, const PassParams &p)
 template <bool CHECK, bool TWOD>
 WB_INLINE Sums correct_check(const Atoms &a, const PassParams &p, double dt2)
 {
-  const int nstart = count_start(a, p.groupbit);
+  const int nstart = p.maybe_start ? count_start(a, p.groupbit) : 0;
   Sums s = (p.group_all && nstart == 0) ? correct_loop<EVERY, CHECK, TWOD>(a, p, dt2)
                                         : correct_loop<GROUP, CHECK, TWOD>(a, p, dt2);
   if (nstart) {

@@ -50,6 +50,9 @@ namespace Gear {
     bool damp, twod;
     int damp_bit;
     double gamma_t, gamma_r;
+    // corrector: an atom of the group may have the start jerk pending (false: none has,
+    // the atoms are not scanned for it)
+    bool maybe_start = true;
   };
 
   // the blow-up measures of the corrected atoms: count of non-finite states, max of
