@@ -154,12 +154,7 @@ endif()
 # ---- 3. the same sources as a LAMMPS plugin ----------------------------------
 file(GLOB WOODBEAM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/WOODBEAM/*.cpp)
 add_library(woodbeamplugin MODULE plugin/woodbeamplugin.cpp ${WOODBEAM_SOURCES})
-# the SIMD loops vectorise only without errno and trap semantics (as in WOODBEAM.cmake)
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/WOODBEAM/beam_batch.cpp PROPERTIES
-  COMPILE_OPTIONS "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fno-trapping-math;-fopenmp-simd>")
-# the Gear passes: the same, and no FMA contraction (every level the scalar bits)
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/WOODBEAM/gear_batch.cpp PROPERTIES
-  COMPILE_OPTIONS "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fno-trapping-math;-fopenmp-simd;-ffp-contract=off>")
+woodbeam_simd_options(${CMAKE_SOURCE_DIR}/src/WOODBEAM)
 target_include_directories(woodbeamplugin PRIVATE ${LMP_ROOT}/src ${CMAKE_SOURCE_DIR}/src/WOODBEAM)
 target_compile_definitions(woodbeamplugin PRIVATE WOODBEAM_LAMMPS_VERSION_NUMBER=${LMP_VERSION_NUMBER})
 target_link_libraries(woodbeamplugin PRIVATE MPI::MPI_CXX)

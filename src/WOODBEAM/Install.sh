@@ -1,6 +1,7 @@
 # WOODBEAM for LAMMPS' traditional make (cd src; make yes-woodbeam / no-woodbeam):
-# the default file copying (../Install.sh) plus the LAMMPS version that the guards of
-# woodbeam_compat.h need, as a -D in Makefile.package (cmake: Packages/WOODBEAM.cmake)
+# the default file copying (../Install.sh) plus, in Makefile.package, the LAMMPS version
+# that the guards of woodbeam_compat.h need (a -D in PKG_INC) and the SIMD loops' own
+# options from simd_flags.txt (target-specific CCFLAGS lines; cmake: Packages/WOODBEAM.cmake)
 mode=$1
 LC_ALL=C
 export LC_ALL
@@ -12,5 +13,12 @@ if (test -e ../Makefile.package) then
   sed -i -e 's/-DWOODBEAM_LAMMPS_VERSION_NUMBER=[0-9]* //' ../Makefile.package
   if (test $mode != 0) then
     sed -i -e "s/^PKG_INC =[ \t]*/&-DWOODBEAM_LAMMPS_VERSION_NUMBER=$number /" ../Makefile.package
+  fi
+fi
+# the SIMD loops' options: one "FILE.o: CCFLAGS += ..." line each, tagged for removal
+if (test -e ../Makefile.package) then
+  sed -i -e '/# WOODBEAM simd_flags.txt$/d' ../Makefile.package
+  if (test $mode != 0) then
+    sed -n 's/^\([A-Za-z0-9_]*\)\.cpp \(.*\)$/\1.o: CCFLAGS += \2  # WOODBEAM simd_flags.txt/p' simd_flags.txt >> ../Makefile.package
   fi
 fi

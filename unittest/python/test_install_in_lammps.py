@@ -70,6 +70,17 @@ def test_make_yes_woodbeam(tmp_path, source):
         p = subprocess.run(["mpicxx", "-std=c++17", "-fsyntax-only", flag, "-I.", f], cwd=src,
                            capture_output=True, text=True, timeout=300)
         assert p.returncode == 0, p.stderr[-2000:]
+    # the SIMD loops get the options of simd_flags.txt (the list cmake reads), only they
+    (src / "flags.mk").write_text("CCFLAGS = -O2\ninclude Makefile.package\n"
+                                  "beam_batch.o gear_batch.o fix_gear.o:\n\t@echo $@ $(CCFLAGS)\n")
+    p = make("-f", "flags.mk", "beam_batch.o", "gear_batch.o", "fix_gear.o")
+    got = {w[0]: w[1:] for w in (l.split() for l in p.stdout.splitlines())}
+    want = {l.split()[0].replace(".cpp", ".o"): ["-O2"] + l.split()[1:]
+            for l in (REPO / "src" / "WOODBEAM" / "simd_flags.txt").read_text().splitlines()
+            if l and not l.startswith("#")}
+    assert got == {**want, "fix_gear.o": ["-O2"]}, p.stdout + p.stderr
+    assert "-ffp-contract=off" in got["gear_batch.o"] and "-fno-trapping-math" in got["beam_batch.o"]
     p = make("no-woodbeam")
     assert p.returncode == 0
-    assert not (src / "bond_timoshenko.cpp").exists() and flag not in (src / "Makefile.package").read_text()
+    text = (src / "Makefile.package").read_text()
+    assert not (src / "bond_timoshenko.cpp").exists() and flag not in text and "CCFLAGS" not in text

@@ -27,6 +27,18 @@ function(woodbeam_lammps_version version_h name_var number_var)
   set(${number_var} "${_number}" PARENT_SCOPE)
 endfunction()
 
+# the compile options of the SIMD loops in DIR (a copy of src/WOODBEAM), from their one
+# list DIR/simd_flags.txt (also read by Install.sh), for GCC and Clang
+function(woodbeam_simd_options dir)
+  file(STRINGS "${dir}/simd_flags.txt" _lines REGEX "^[A-Za-z0-9_]+\\.cpp ")
+  foreach(_line IN LISTS _lines)
+    separate_arguments(_words UNIX_COMMAND "${_line}")
+    list(POP_FRONT _words _file)
+    set_property(SOURCE ${dir}/${_file} APPEND PROPERTY COMPILE_OPTIONS
+      "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:${_words}>")
+  endforeach()
+endfunction()
+
 if(WOODBEAM_VERSION_FUNCTION_ONLY)
   return()
 endif()
@@ -41,12 +53,4 @@ file(GLOB _wb_sources CONFIGURE_DEPENDS ${LAMMPS_SOURCE_DIR}/WOODBEAM/[^.]*.cpp)
 # objects stay those of a LAMMPS without WOODBEAM, for ccache)
 set_property(SOURCE ${_wb_sources} APPEND PROPERTY COMPILE_DEFINITIONS
   WOODBEAM_LAMMPS_VERSION_NUMBER=${_wb_number})
-# the SIMD beam loop vectorises only without errno semantics, and its breaking check
-# (selects after multiplies that might trap) without AVX-512 only without trap semantics;
-# neither option changes a computed value
-set_property(SOURCE ${LAMMPS_SOURCE_DIR}/WOODBEAM/beam_batch.cpp APPEND PROPERTY COMPILE_OPTIONS
-  "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fno-trapping-math;-fopenmp-simd>")
-# the Gear passes of fix gear: the same, and no FMA contraction (every instruction-set
-# level gives the bits of the scalar per-atom functions)
-set_property(SOURCE ${LAMMPS_SOURCE_DIR}/WOODBEAM/gear_batch.cpp APPEND PROPERTY COMPILE_OPTIONS
-  "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno;-fno-trapping-math;-fopenmp-simd;-ffp-contract=off>")
+woodbeam_simd_options(${LAMMPS_SOURCE_DIR}/WOODBEAM)
