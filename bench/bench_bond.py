@@ -16,6 +16,7 @@ log) is run with
   scene          timoshenko + fix gear (disc damp enforce2d) + fix beam/break
                  checking every step (thresholds out of reach): the whole step of the
                  fracture decks without output, against harmonic + nve
+  scene@LEVEL    the scene with beam loop and Gear passes forced to LEVEL
   timoshenko_base  timoshenko with another binary (--base-lmp, e.g. the build before a
                  kernel change): before/after in the same run
 
@@ -322,8 +323,10 @@ def ratios_of(best):
         out[f"{v}_target_2.5x_vs_harmonic_met"] = out[f"{v}_over_harmonic_bond"] <= 2.5
     out["bpm_over_timoshenko_off_bond"] = bond["bpm"] / bond["timoshenko_off"]
     out["timoshenko_over_harmonic_loop"] = loop["timoshenko"] / loop["harmonic"]
-    out["scene_over_harmonic_loop"] = loop["scene"] / loop["harmonic"]
-    out["scene_target_3x_vs_harmonic_nve_met"] = out["scene_over_harmonic_loop"] <= 3.0
+    for v in best:
+        if base_style(v) == "scene":
+            out[f"{v}_over_harmonic_loop"] = loop[v] / loop["harmonic"]
+            out[f"{v}_target_3x_vs_harmonic_nve_met"] = out[f"{v}_over_harmonic_loop"] <= 3.0
     if "timoshenko_base" in bond:
         out["timoshenko_base_over_timoshenko_bond"] = bond["timoshenko_base"] / bond["timoshenko"]
     return out
@@ -363,6 +366,8 @@ def main():
             if base_lmp:
                 variants["timoshenko_base"] = None
             variants.update({v: None for v in ("timoshenko_off", "bpm", "harmonic", "scene")})
+            # the whole step at the other levels (WOODBEAM_BEAM_ISA sets beam loop and Gear passes)
+            variants.update({f"scene@{x}": x for x in lv["runnable"] if x != lv["auto"]})
             best, runs = measure(lmp, base_lmp, d, dt, nb, variants, args.repeat, args.target_bond_steps)
         ratios = ratios_of(best)
         results["sizes"][str(len(lat["pos"]))] = dict(nodes=len(lat["pos"]), bonds=nb, dt=dt, best=best,
