@@ -434,16 +434,17 @@ template <bool CHECK> void FixGear::correct_all(double *local)
 /* ----------------------------------------------------------------------
    non-finite state or runaway: a node moves more than its radius, or turns by
    more than 1 rad, in one step. From the measures of this rank's atoms (count of
-   non-finite ones, max squared ratio), one reduction.
+   non-finite ones, max squared ratio): one reduction (max of both) per checked step,
+   a second one (the count over all ranks) only for the error message.
 ------------------------------------------------------------------------- */
 
 void FixGear::check_blowup(const double local[2])
 {
   double all[2];
-  MPI_Allreduce(&local[0], &all[0], 1, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(&local[1], &all[1], 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_MAX, world);
   all[1] = sqrt(all[1]);
   if (all[0] == 0.0 && all[1] <= RUNAWAY) return;
+  if (all[0] > 0.0) MPI_Allreduce(&local[0], &all[0], 1, MPI_DOUBLE, MPI_SUM, world);
 
   std::string what = (all[0] > 0.0)
       ? fmt::format("{} atoms have non-finite positions or velocities", (bigint) all[0])
