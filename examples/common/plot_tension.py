@@ -27,7 +27,8 @@ from woodspec import events as E  # noqa: E402
 from woodspec.lammps_io import read_data, read_dump, read_events  # noqa: E402
 
 
-# zlib level 1 instead of 6: the same pixels, ~2x faster to write, ~1.3x larger files
+# zlib level 1 instead of the default: the same pixels, faster to write (the main job's
+# crack picture came out smaller, 308 against 344 kB)
 PNG_FAST = {"compress_level": 1}
 
 
