@@ -80,6 +80,8 @@ def efficiency(a):
                       median_efficiency=alt["np1"]["median_loop_s"] / (2 * alt["np2"]["median_loop_s"]),
                       cpu_s_np1=cpu1, cpu_s_np2_sum=cpu2, cpu_efficiency=cpu1 / cpu2,
                       comm_pct_np2=b2["sections"].get("Comm", {}).get("pct"), nghost_np2=b2.get("nghost"),
+                      # min / avg / max over the ranks: the load balance of the best np 2 run
+                      sections_np1=b1["sections"], sections_np2=b2["sections"],
                       runs={k: [dict(loop_s=r["loop_s"], busy_before=r.get("busy_before"), cpu_s=r.get("cpu_s"))
                                 for r in alt[k]["runs"]] for k in alt}, machine=C.machine_info())
         C.log(f"RATIOS grips {g}: efficiency np2 {out[g]['efficiency']:.3f} (median "

@@ -377,9 +377,9 @@ void FixGear::initial_integrate(int /*vflag*/)
   int *mask = atom->mask;
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
-  // atoms new to the fix start from their forces (the first step of a run, created atoms);
-  // a dynamic group can gain atoms in any step
-  if (maybe_new || group->dynamic[igroup]) {
+  // atoms new to the fix start from their forces (the first step of a run, created atoms;
+  // the group is static: LAMMPS refuses a dynamic group for this fix)
+  if (maybe_new) {
     for (int i = 0; i < nlocal; i++)
       if ((mask[i] & groupbit) && gflag[i] == Gear::FLAG_NEW) {
         init_atom(i);
@@ -422,7 +422,7 @@ template <bool CHECK> void FixGear::correct_all(double *local)
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
   if (nlocal == 0) return;
   Gear::PassParams p = pass_params();
-  p.maybe_start = maybe_start || group->dynamic[igroup];
+  p.maybe_start = maybe_start;
   const Gear::BlowupMeasures m = Gear::correct_atoms(atoms_of(nlocal), p, CHECK, update->dt * update->dt);
   maybe_start = 0;    // the corrector ran the start jerk of every FLAG_START atom
   if (CHECK) {

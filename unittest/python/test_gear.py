@@ -9,6 +9,7 @@ What is checked, against independent references:
   * timestep changes (rescaling of the derivatives), split runs, restart, MPI 1/2/4;
   * a small Timoshenko honeycomb: order of x and theta, Gear vs Verlet reference,
     energy drift at the recommended dt, critical-dt message, blow-up detection;
+  * an atom created in a run (fix deposit) starts from its force (exact parabola);
   * composition with other fixes, and bad input.
 """
 import math
@@ -352,3 +353,49 @@ run 100000
     assert step < 2000
     # nothing non-finite reached the dump
     assert "nan" not in (lmp.dir / "dump.txt").read_text().lower()
+
+
+# ------------------------------------------------------------- atoms created during a run
+
+CREATED = """units lj
+dimension 2
+boundary f f p
+atom_style bpm/sphere
+region box block -20 20 -5 5 -0.5 0.5
+create_box 1 box
+create_atoms 1 single -10.0 0.0 0.0
+region spot block 0.9 1.1 -0.1 0.1 -0.1 0.1 units box
+timestep 0.01
+fix push all addforce {F} 0.0 0.0
+fix gear all gear disc
+run {before}
+# fix deposit inserts in the next step of the run (pre_exchange)
+fix dep all deposit 1 1 1000 4711 region spot
+dump d all custom 1 traj.dump id x vx mass
+dump_modify d format float %.17g
+run {after}
+"""
+
+
+def test_an_atom_created_in_a_run_starts_from_its_force(lmp):
+    """An atom that fix deposit creates in the middle of a run is started from its force
+    (the state of a new atom) in the next step, then moves under the constant force as
+    the Gear scheme integrates a parabola: exactly (x = x1 + v1 t + F t^2 / 2m from its
+    state in that step, to 1e-12). Not started, the jerk and snap of its first corrector
+    (zero state) would bend the path by ~1e-6."""
+    F, at, n = 0.3, 50, 150
+    lmp(CREATED.format(F=F, before=at - 1, after=n - at + 1))
+    rows = {}    # step -> (x, vx, mass) of atom 2
+    lines = (lmp.dir / "traj.dump").read_text().splitlines()
+    for k, line in enumerate(lines):
+        if line.startswith("ITEM: TIMESTEP"):
+            step = int(lines[k + 1])
+        elif line.startswith("2 "):
+            _, x, v, m = line.split()
+            rows[step] = (float(x), float(v), float(m))
+    assert min(rows) == at and max(rows) == n, sorted(rows)[:3]    # created in the run
+    s1 = at + 1                          # started from its force in this step's predictor
+    x1, v1, m = rows[s1]
+    err = max(abs(rows[s][0] - (x1 + v1 * tt + F / (2 * m) * tt * tt))
+              for s in range(s1, n + 1) for tt in [(s - s1) * 0.01])
+    assert err < 1e-12 * max(abs(r[0]) for r in rows.values()), err
