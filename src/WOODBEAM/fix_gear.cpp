@@ -25,6 +25,9 @@
 #include "force.h"
 #include "group.h"
 #include "memory.h"
+#include "modify.h"
+#include "output.h"
+#include "timer.h"
 #include "update.h"
 
 #include "bond_timoshenko.h"
@@ -94,7 +97,7 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
     start_mode(START_ZERO), omega_max_user(0.0), omega_max(0.0), dtcrit(0.0),
     omega_source("none"), ftm2v(1.0), damp_flag(0), gamma_t(0.0), gamma_r(0.0),
     damp_group(nullptr), damp_groupbit(0), flag2d(0), rotation_exact(0), isa_logged(0),
-    maybe_new(1), maybe_start(1)
+    maybe_new(1), maybe_start(1), predicted(0), nfused(0)
 {
   for (auto &g : gstate) g = nullptr;
   if (domain->dimension != 2)
@@ -114,7 +117,7 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
@@ -284,6 +287,8 @@ void FixGear::setup(int /*vflag*/)
 {
   // between runs atoms may have joined the group or been read from a restart
   maybe_new = maybe_start = 1;
+  predicted = 0;    // a run ends with a corrected state (next_step_predictable())
+  nfused = 0;
   sync_theta_with_quat();
   stability_estimate();
   // as fix viscous, viscous/sphere and enforce2d do in their setup(): the forces of the
@@ -374,6 +379,10 @@ WoodBeam::Gear::PassParams FixGear::pass_params() const
 
 void FixGear::initial_integrate(int /*vflag*/)
 {
+  if (predicted) {    // by the corrector pass of the last step
+    predicted = 0;
+    return;
+  }
   int *mask = atom->mask;
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
@@ -400,30 +409,61 @@ void FixGear::final_integrate()
   const bool check = check_every &&
       (update->ntimestep % check_every == 0 || update->ntimestep - update->beginstep <= check_every ||
        (dtcrit > 0.0 && update->dt > dtcrit));
+  const bool fuse = next_step_predictable();
   if (!check) {
-    correct_all<false>(nullptr);
+    correct_all<false>(nullptr, fuse);
     return;
   }
   double local[2] = {0.0, 0.0};    // non-finite count, max squared runaway ratio
-  correct_all<true>(local);
+  correct_all<true>(local, fuse);
   check_blowup(local);
+}
+
+/* ----------------------------------------------------------------------
+   whether the next step's predictor may run in this step's corrector pass: nothing
+   between the two reads or changes the corrected state. Not on the run's last step
+   (commands between runs see the state), on output steps, on steps of an end_of_step
+   fix, with a timeout (the run may stop before the next step), with another fix that
+   integrates (final or initial integrate), or with atoms new to the fix or with the
+   start jerk pending (the separate passes handle them).
+------------------------------------------------------------------------- */
+
+bool FixGear::next_step_predictable() const
+{
+  const bigint step = update->ntimestep;
+  if (maybe_new || maybe_start || step >= update->laststep || step == output->next ||
+      timer->has_timeout())
+    return false;
+  const auto &fixes = modify->get_fix_list();
+  for (int i = 0; i < (int) fixes.size(); i++) {
+    const int m = modify->fmask[i];
+    if (fixes[i] != this && (m & (INITIAL_INTEGRATE | FINAL_INTEGRATE))) return false;
+    if ((m & END_OF_STEP) && step % fixes[i]->nevery == 0) return false;
+  }
+  return true;
 }
 
 /* ----------------------------------------------------------------------
    the corrector of every atom of the group, after the drag and the 2d constraint
    (the same operations fix viscous, viscous/sphere and enforce2d do in post_force, here
-   after every post_force fix, in this one pass over the atoms);
+   after every post_force fix, in this one pass over the atoms); FUSE: with the next
+   step's predictor (gear_batch.h correct_predict_atoms);
    CHECK: also the blow-up measures of check_blowup() (in the same pass)
 ------------------------------------------------------------------------- */
 
-template <bool CHECK> void FixGear::correct_all(double *local)
+template <bool CHECK> void FixGear::correct_all(double *local, bool fuse)
 {
   int nlocal = atom->nlocal;
   if (igroup == atom->firstgroup) nlocal = atom->nfirst;
   if (nlocal == 0) return;
   Gear::PassParams p = pass_params();
   p.maybe_start = maybe_start;
-  const Gear::BlowupMeasures m = Gear::correct_atoms(atoms_of(nlocal), p, CHECK, update->dt * update->dt);
+  const Gear::Atoms a = atoms_of(nlocal);
+  const double dt2 = update->dt * update->dt;
+  const Gear::BlowupMeasures m =
+      fuse ? Gear::correct_predict_atoms(a, p, CHECK, dt2) : Gear::correct_atoms(a, p, CHECK, dt2);
+  predicted = fuse ? 1 : 0;
+  nfused += predicted;
   maybe_start = 0;    // the corrector ran the start jerk of every FLAG_START atom
   if (CHECK) {
     local[0] = m.nonfinite;
@@ -549,7 +589,8 @@ void FixGear::sync_theta_with_quat()
 
 /* ----------------------------------------------------------------------
    f_ID = critical timestep estimate (0 if unknown);
-   f_ID[1..4] = dt_c, omega_max, omega_max*dt, amplitude growth per step
+   f_ID[1..4] = dt_c, omega_max, omega_max*dt, amplitude growth per step;
+   f_ID[5] = steps of the current (or last) run whose predictor ran in the corrector pass
 ------------------------------------------------------------------------- */
 
 double FixGear::compute_scalar()
@@ -566,6 +607,7 @@ double FixGear::compute_vector(int n)
     const double h = omega_max * update->dt;
     return (h > 0.0) ? Gear::growth_per_step(h) : 0.0;
   }
+  if (n == 4) return (double) nfused;
   return 0.0;
 }
 

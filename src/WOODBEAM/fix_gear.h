@@ -74,6 +74,10 @@ class FixGear : public Fix {
   // FLAG_START (the corrector counts them): set where such atoms can appear (setup, new
   // and arriving atoms), so that a running step does not scan all atoms for them
   int maybe_new, maybe_start;
+  // 1: the last corrector pass also ran this step's predictor (final_integrate fuses
+  // the two passes when nothing reads the corrected state in between)
+  int predicted;
+  bigint nfused;    // steps of this run whose predictor ran in the corrector pass (f_ID[5])
 
   WoodBeam::Gear::Atoms atoms_of(int nlocal) const;
   WoodBeam::Gear::PassParams pass_params() const;
@@ -85,7 +89,8 @@ class FixGear : public Fix {
   void stability_estimate();
   void sync_theta_with_quat();
   void check_blowup(const double local[2]);
-  template <bool CHECK> void correct_all(double *local);
+  bool next_step_predictable() const;
+  template <bool CHECK> void correct_all(double *local, bool fuse);
 };
 
 }    // namespace LAMMPS_NS

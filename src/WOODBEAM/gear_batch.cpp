@@ -128,8 +128,11 @@ template <int SEL> WB_INLINE int predict_loop(const Atoms &a, const PassParams &
 // the predictor; the translation's part of the measures goes to the rotation's loop in pt
 // (x + y + vx + vy, summed in the order of the finite test) and rv (squared runaway ratio).
 // TWOD is a template parameter and the drag a per-atom mask (db = 0: none): GCC does not
-// vectorise selects on a loop-invariant bool.
-template <int SEL, bool CHECK, bool TWOD>
+// vectorise selects on a loop-invariant bool. PRED: the predictor of the next step follows
+// the corrector in the same loop (predict_loop's arithmetic on the corrected values, one
+// pass over the atoms instead of two); f and torque are then left without the drag and
+// the quaternion is that of the predicted theta (nothing reads the corrected state).
+template <int SEL, bool CHECK, bool TWOD, bool PRED>
 WB_INLINE void correct_translation(const Atoms &a, const PassParams &p, double dt2,
                                    double *__restrict pt, double *__restrict rv)
 {
@@ -150,9 +153,11 @@ WB_INLINE void correct_translation(const Atoms &a, const PassParams &p, double d
     const double vx0 = V[3 * i], vy0 = V[3 * i + 1], vz0 = V[3 * i + 2];
     const double fx = dmp ? f0 - gt * vx0 : f0, fy = dmp ? f1 - gt * vy0 : f1;
     const double fz = TWOD ? 0.0 : (dmp ? f2 - gt * vz0 : f2);
-    F[3 * i] = act ? fx : f0;
-    F[3 * i + 1] = act ? fy : f1;
-    F[3 * i + 2] = act ? fz : f2;
+    if (!PRED) {
+      F[3 * i] = act ? fx : f0;
+      F[3 * i + 1] = act ? fy : f1;
+      F[3 * i + 2] = act ? fz : f2;
+    }
     const double minv = ftm2v / RM[i];
     const double ax = fx * minv, ay = fy * minv;
     const double x0 = X[3 * i], y0 = X[3 * i + 1], z0 = X[3 * i + 2];
@@ -166,6 +171,14 @@ WB_INLINE void correct_translation(const Atoms &a, const PassParams &p, double d
     }
     correct(k, ax, x, vx, ax_, bx, cx);
     correct(k, ay, y, vy, ay_, by, cy);
+    if (CHECK) {
+      pt[i] = ((x + y) + vx) + vy;
+      rv[i] = (vx * vx + vy * vy) * dt2 / (RAD[i] * RAD[i]);
+    }
+    if (PRED) {
+      predict(k, x, vx, ax_, bx, cx);
+      predict(k, y, vy, ay_, by, cy);
+    }
     X[3 * i] = act ? x : x0;
     X[3 * i + 1] = act ? y : y0;
     X[3 * i + 2] = z0;
@@ -178,14 +191,10 @@ WB_INLINE void correct_translation(const Atoms &a, const PassParams &p, double d
     SAY[i] = act ? ay_ : sy0;
     SBY[i] = act ? by : sy1;
     SCY[i] = act ? cy : sy2;
-    if (CHECK) {
-      pt[i] = ((x + y) + vx) + vy;
-      rv[i] = (vx * vx + vy * vy) * dt2 / (RAD[i] * RAD[i]);
-    }
   }
 }
 
-template <int SEL, bool CHECK, bool TWOD>
+template <int SEL, bool CHECK, bool TWOD, bool PRED>
 WB_INLINE Sums correct_rotation(const Atoms &a, const PassParams &p, double dt2,
                                 const double *__restrict pt, const double *__restrict rv)
 {
@@ -209,15 +218,25 @@ WB_INLINE Sums correct_rotation(const Atoms &a, const PassParams &p, double dt2,
     const double tz = dmp ? t2 - gr * w0 : t2;
     const double tx = TWOD ? 0.0 : (dmp ? t0 - gr * wx0 : t0);
     const double ty = TWOD ? 0.0 : (dmp ? t1 - gr * wy0 : t1);
-    T[3 * i] = act ? tx : t0;
-    T[3 * i + 1] = act ? ty : t1;
-    T[3 * i + 2] = act ? tz : t2;
+    if (!PRED) {
+      T[3 * i] = act ? tx : t0;
+      T[3 * i + 1] = act ? ty : t1;
+      T[3 * i + 2] = act ? tz : t2;
+    }
     const double minv = ftm2v / RM[i];
     const double at = tz * minv / (inertia * RAD[i] * RAD[i]);
     const double th0 = STH[i], st0 = STA[i], st1 = STB[i], st2 = STC[i];
     double w = w0, th = th0, ta = st0, tb = st1, tc = st2;
     if (SEL == START) start_jerk(k, at, th, w, ta, tb);
     correct(k, at, th, w, ta, tb, tc);
+    if (CHECK) {
+      const bool fin = std::fabs((pt[i] + w) + th) <= DBL_MAX;    // isfinite of the sum
+      nonfinite += (act && !fin) ? 1 : 0;
+      const double rw2 = w * w * dt2;
+      const double r2 = (act && fin) ? (rv[i] > rw2 ? rv[i] : rw2) : 0.0;
+      runaway2 = runaway2 > r2 ? runaway2 : r2;
+    }
+    if (PRED) predict(k, th, w, ta, tb, tc);
     W[3 * i] = (act && TWOD) ? 0.0 : wx0;
     W[3 * i + 1] = (act && TWOD) ? 0.0 : wy0;
     W[3 * i + 2] = act ? w : w0;
@@ -227,13 +246,6 @@ WB_INLINE Sums correct_rotation(const Atoms &a, const PassParams &p, double dt2,
     STC[i] = act ? tc : st2;
     if (SEL == START) FL[i] = act ? (signed char) FLAG_RUNNING : FL[i];
     fallback += store_quat(Q, i, act, th);
-    if (CHECK) {
-      const bool fin = std::fabs((pt[i] + w) + th) <= DBL_MAX;    // isfinite of the sum
-      nonfinite += (act && !fin) ? 1 : 0;
-      const double rw2 = w * w * dt2;
-      const double r2 = (act && fin) ? (rv[i] > rw2 ? rv[i] : rw2) : 0.0;
-      runaway2 = runaway2 > r2 ? runaway2 : r2;
-    }
   }
   Sums s;
   s.nonfinite = nonfinite;
@@ -250,12 +262,12 @@ double *check_scratch(int n)
   return scratch.data();
 }
 
-template <int SEL, bool CHECK, bool TWOD>
+template <int SEL, bool CHECK, bool TWOD, bool PRED = false>
 WB_INLINE Sums correct_loop(const Atoms &a, const PassParams &p, double dt2)
 {
   double *pt = CHECK ? check_scratch(a.n) : nullptr, *rv = CHECK ? pt + a.n : nullptr;
-  correct_translation<SEL, CHECK, TWOD>(a, p, dt2, pt, rv);
-  return correct_rotation<SEL, CHECK, TWOD>(a, p, dt2, pt, rv);
+  correct_translation<SEL, CHECK, TWOD, PRED>(a, p, dt2, pt, rv);
+  return correct_rotation<SEL, CHECK, TWOD, PRED>(a, p, dt2, pt, rv);
 }
 
 WB_INLINE int count_start(const Atoms &a, int groupbit)
@@ -294,10 +306,26 @@ WB_INLINE Sums correct_of(const Atoms &a, const PassParams &p, bool check, doubl
   return check ? correct_check<true, false>(a, p, dt2) : correct_check<false, false>(a, p, dt2);
 }
 
+// corrector and the next step's predictor in one pass (no start jerk pending)
+template <bool CHECK, bool TWOD>
+WB_INLINE Sums correct_predict_check(const Atoms &a, const PassParams &p, double dt2)
+{
+  return p.group_all ? correct_loop<EVERY, CHECK, TWOD, true>(a, p, dt2)
+                     : correct_loop<GROUP, CHECK, TWOD, true>(a, p, dt2);
+}
+
+WB_INLINE Sums correct_predict_of(const Atoms &a, const PassParams &p, bool check, double dt2)
+{
+  if (p.twod)
+    return check ? correct_predict_check<true, true>(a, p, dt2) : correct_predict_check<false, true>(a, p, dt2);
+  return check ? correct_predict_check<true, false>(a, p, dt2) : correct_predict_check<false, false>(a, p, dt2);
+}
+
 // one copy of the passes per instruction-set level (isa_level.h)
 struct GearLevel {
   int (*predict)(const Atoms &, const PassParams &);
   Sums (*correct)(const Atoms &, const PassParams &, bool, double);
+  Sums (*correct_predict)(const Atoms &, const PassParams &, bool, double);
 };
 
 #define WOODBEAM_LEVEL(NAME, ATTR)                                                           \
@@ -305,8 +333,12 @@ struct GearLevel {
   ATTR Sums correct_##NAME(const Atoms &a, const PassParams &p, bool check, double dt2)     \
   {                                                                                          \
     return correct_of(a, p, check, dt2);                                                     \
+  }                                                                                          \
+  ATTR Sums correct_predict_##NAME(const Atoms &a, const PassParams &p, bool check, double dt2) \
+  {                                                                                          \
+    return correct_predict_of(a, p, check, dt2);                                             \
   }
-#define WOODBEAM_LEVEL_ENTRY(NAME, ATTR) {predict_##NAME, correct_##NAME},
+#define WOODBEAM_LEVEL_ENTRY(NAME, ATTR) {predict_##NAME, correct_##NAME, correct_predict_##NAME},
 WOODBEAM_FOR_EACH_ISA(WOODBEAM_LEVEL)
 const GearLevel LEVELS[] = {WOODBEAM_FOR_EACH_ISA(WOODBEAM_LEVEL_ENTRY)};
 #undef WOODBEAM_LEVEL
@@ -323,6 +355,16 @@ void fix_quaternions(const Atoms &a, const PassParams &p)
   }
 }
 
+// the quaternions the pass left to libm, and the measures of a corrector pass
+BlowupMeasures finish_correct(const Atoms &a, const PassParams &p, const Sums &s)
+{
+  if (s.fallback > 0 || p.exact) fix_quaternions(a, p);
+  BlowupMeasures m;
+  m.nonfinite = s.nonfinite;
+  m.runaway2 = s.runaway2;
+  return m;
+}
+
 }    // namespace
 
 void predict_atoms(const Atoms &a, const PassParams &p)
@@ -334,13 +376,14 @@ void predict_atoms(const Atoms &a, const PassParams &p)
 
 BlowupMeasures correct_atoms(const Atoms &a, const PassParams &p, bool check, double dt2)
 {
-  BlowupMeasures m;
-  if (a.n <= 0) return m;
-  const Sums s = LEVELS[isa_level()].correct(a, p, check, dt2);
-  if (s.fallback > 0 || p.exact) fix_quaternions(a, p);
-  m.nonfinite = s.nonfinite;
-  m.runaway2 = s.runaway2;
-  return m;
+  if (a.n <= 0) return BlowupMeasures();
+  return finish_correct(a, p, LEVELS[isa_level()].correct(a, p, check, dt2));
+}
+
+BlowupMeasures correct_predict_atoms(const Atoms &a, const PassParams &p, bool check, double dt2)
+{
+  if (a.n <= 0) return BlowupMeasures();
+  return finish_correct(a, p, LEVELS[isa_level()].correct_predict(a, p, check, dt2));
 }
 
 }    // namespace Gear

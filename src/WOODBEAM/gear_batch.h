@@ -7,7 +7,8 @@
    rotation series of planar_rotation.h to every atom; the rare cases are separate
    passes after it: atoms outside the fix group or with the start jerk pending (a
    selecting loop, then the start atoms one by one), and rotations beyond the series'
-   range (libm's cos and sin). The file is compiled without FMA contraction: every
+   range (libm's cos and sin). The corrector and the next step's predictor can also run
+   as one pass (correct_predict_atoms: the memory traffic of one pass instead of two). The file is compiled without FMA contraction: every
    level gives the same bits as the per-atom functions applied one atom at a time
    (unittest/cpp/test_gear_batch.cpp).
 ------------------------------------------------------------------------- */
@@ -66,6 +67,13 @@ namespace Gear {
   // drag and 2d constraint, start jerk (flag 1 -> 2), corrector and quaternion of every
   // atom of the group; check: also the blow-up measures (dt2 = dt^2)
   BlowupMeasures correct_atoms(const Atoms &a, const PassParams &p, bool check, double dt2);
+  // the corrector of this step and the predictor of the next in one pass, for a step
+  // after which nothing reads the corrected state (no atom may have the start jerk
+  // pending): x, v, omega, the Gear state and the quaternion become the next step's
+  // predicted ones, the bits of correct_atoms() then predict_atoms(); f and torque are
+  // left as the force computation made them (without the drag); the blow-up measures
+  // are those of the corrected state
+  BlowupMeasures correct_predict_atoms(const Atoms &a, const PassParams &p, bool check, double dt2);
 
 }    // namespace Gear
 }    // namespace WoodBeam

@@ -295,3 +295,41 @@ TEST(GearBatch, PassesAreThePerAtomFunctionsAtEveryLevel)
   EXPECT_GE(ran, 1);
   isa_select(best.c_str());
 }
+
+// the fused pass (corrector, then the next step's predictor in the same loop) of every
+// case without start jerks at every level: the bits of the corrector pass followed by the
+// predictor pass, the same blow-up measures; f and torque as the force computation left
+// them (the drag is not stored)
+TEST(GearBatch, FusedPassIsCorrectorThenPredictorAtEveryLevel)
+{
+  const std::string best = isa_name();
+  int ran = 0;
+  for (const std::string &name : levels()) {
+    if (isa_select(name.c_str()) == -1) continue;
+    ran++;
+    for (int c = 0; c < 16; c++) {
+      const bool all = c & 1, exact = c & 2, damp = c & 4, twod = c & 8;
+      const PassParams p = params(all, exact, damp, twod);
+      const std::string what = name + (all ? " all" : " subgroups") + (exact ? " exact" : " series") +
+          (damp ? " damp" : "") + (twod ? " 2d" : "");
+      const Scene start = make_scene(1003, !all, false, 41 + c);
+      for (const bool check : {false, true}) {
+        Scene two = start, one = start;
+        const double dt2 = 1e-6;
+        const BlowupMeasures m2 = correct_atoms(two.atoms(), p, check, dt2);
+        predict_atoms(two.atoms(), p);
+        const BlowupMeasures m1 = correct_predict_atoms(one.atoms(), p, check, dt2);
+        two.f = start.f;
+        two.torque = start.torque;
+        expect_same_scene(two, one, what + (check ? " fused check" : " fused"));
+        if (check) {
+          EXPECT_GT(m2.nonfinite, 0.0) << what;
+          EXPECT_EQ(m1.nonfinite, m2.nonfinite) << what;
+          EXPECT_TRUE(same_bits(m1.runaway2, m2.runaway2)) << what;
+        }
+      }
+    }
+  }
+  EXPECT_GE(ran, 1);
+  isa_select(best.c_str());
+}

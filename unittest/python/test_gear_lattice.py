@@ -237,6 +237,32 @@ run {n}
     assert max_err(other, whole, 5) > 1e3 * max(max_err(rest, whole, 5), 1e-15)
 
 
+@pytest.mark.parametrize("np", [1, 2])
+def test_fused_passes_give_the_trajectory_of_separate_ones(lmp, np):
+    """The corrector and the next predictor in one pass (when nothing reads the corrected
+    state between them; f_1[5] counts those steps) give the trajectory of separate passes
+    bit for bit: thermo on every step makes every step separate. A drifting lattice on
+    np ranks (exchange of atoms), two runs; an end_of_step fix (fix print every 7 steps),
+    output steps, a run's first and last steps are not fused."""
+    perturb = PERTURB + "velocity all set 5.0 1.0 0.0\n"
+    count = """variable nf equal f_1[5]
+fix p all print 7 "step $(step)" screen no
+"""
+    report = 'print "fused ${nf}"\n'
+    n = 400
+    runs = {}
+    for thermo in (40, 1):
+        res, runs[thermo] = lattice_run(lmp, 0.004, n, nx=6, ny=4, perturb=perturb, np=np, thermo=thermo,
+                                        name=f"t{thermo}", extra=count + f"run {n}\n" + report)
+        runs[thermo, "fused"] = [int(v) for v in re.findall(r"^fused (\d+)", res.text, re.M)]
+    # the first run's separate steps: the first (atoms new to the fix), thermo at
+    # multiples of 40 (the last step is one), print at multiples of 7 (280 is both)
+    sep = {1} | {k for k in range(1, n + 1) if k % 40 == 0 or k % 7 == 0}
+    assert runs[40, "fused"] == [n - len(sep)], runs[40, "fused"]
+    assert runs[1, "fused"] == [0]
+    assert runs[40] == runs[1]         # every value of the %.17g dump, bit for bit
+
+
 @pytest.mark.parametrize("np", [2, 4])
 def test_mpi_reproduces_serial_trajectory(lmp, np):
     """A drifting, vibrating 6x4 lattice: atoms cross sub-domains (exchange of the Gear
