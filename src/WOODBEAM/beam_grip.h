@@ -54,6 +54,17 @@ inline void grip_add(GripSum &s, const BeamState &b)
   s.energy += b.energy;
 }
 
+// the ties' reaction on the loading point's force f[3] and torque tz; hold: its force
+// is then set to zero, as fix setforce 0.0 0.0 0.0 sets it (the point moves with its
+// velocity), the torque is kept (the point is a hinge)
+inline void grip_apply(const GripSum &s, bool hold, double *f, double &tz)
+{
+  f[0] = hold ? 0.0 : f[0] + s.fx;
+  f[1] = hold ? 0.0 : f[1] + s.fy;
+  if (hold) f[2] = 0.0;
+  tz += s.tz;
+}
+
 }    // namespace WoodBeam
 
 #endif

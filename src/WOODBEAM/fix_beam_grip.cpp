@@ -24,17 +24,24 @@ using namespace FixConst;
 using namespace WoodBeam;
 
 /* ----------------------------------------------------------------------
-   fix ID group beam/grip lp-ID tie-bond-type
+   fix ID group beam/grip lp-ID tie-bond-type [hold yes|no]
 ------------------------------------------------------------------------- */
 
 FixBeamGrip::FixBeamGrip(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), lp_tag(0), tie_type(0), section{0.0, 0.0, 0.0}, ref(nullptr), stored(0),
-    total{0.0, 0.0, 0.0, 0.0}, ntied(0)
+    total{0.0, 0.0, 0.0, 0.0}, ntied(0), hold(0)
 {
-  if (narg != 5)
+  if (narg != 5 && narg != 7)
     error->all(FLERR, "Illegal fix beam/grip command: expected 'fix ID group beam/grip lp-ID "
-                      "tie-bond-type', got {} arguments after the style",
+                      "tie-bond-type [hold yes|no]', got {} arguments after the style",
                narg - 3);
+  if (narg == 7) {
+    if (strcmp(arg[5], "hold") != 0)
+      error->all(FLERR, "Unknown fix beam/grip keyword '{}' (expected hold)", arg[5]);
+    if (strcmp(arg[6], "yes") == 0) hold = 1;
+    else if (strcmp(arg[6], "no") == 0) hold = 0;
+    else error->all(FLERR, "Fix beam/grip: hold must be 'yes' or 'no', got '{}'", arg[6]);
+  }
   if (domain->dimension != 2)
     error->all(FLERR, "Fix beam/grip requires a 2d simulation (dimension 2), this one is {}d",
                domain->dimension);
@@ -234,11 +241,7 @@ void FixBeamGrip::post_force(int vflag)
   MPI_Allreduce(mine, all, GRIP_SUM_DOUBLES, MPI_DOUBLE, MPI_SUM, world);
   total = GripSum{all[0], all[1], all[2], all[3]};
   const int ilp = atom->map(lp_tag);
-  if (ilp >= 0 && ilp < atom->nlocal) {
-    f[ilp][0] += total.fx;
-    f[ilp][1] += total.fy;
-    torque[ilp][2] += total.tz;
-  }
+  if (ilp >= 0 && ilp < atom->nlocal) grip_apply(total, hold != 0, f[ilp], torque[ilp][2]);
 }
 
 void FixBeamGrip::min_post_force(int vflag)

@@ -61,6 +61,7 @@ class FixBeamGrip : public Fix {
   std::vector<int> tied;        // local atoms with a tie, rebuilt after reneighboring
   WoodBeam::GripSum total;      // of the last post_force, summed over the ranks
   bigint ntied;                 // ties over all ranks
+  int hold;                     // 1: the loading point's force is set to zero after the ties' load
 
   WoodBeam::GripPoint loading_point();
   void store_references(const WoodBeam::GripPoint &);

@@ -11,6 +11,8 @@ order):
 * the notched RT deck on the small specimen to final failure: load-displacement curves
   (both loading points, 1e-9 of the peak) and the broken walls (same set, steps, mechanisms);
 * restart: read_restart continues the run as the run that wrote the file does;
+* hold yes against fix setforce on the loading points: the same pull bit for bit, the
+  fix's vector equals setforce's load;
 * memory: no special list of the loading points' length (max special 3, not the ties);
 * bad input: each a LAMMPS ERROR naming the problem; the deck refuses a specimen written
   for the other grips and an unknown -var grips.
@@ -188,6 +190,27 @@ write_dump all custom pull.restart.dump id x y vx vy omegaz fx fy modify format 
     np.testing.assert_array_less(np.abs(a - b).max(axis=0), 1e-12 * scale + 1e-300)
 
 
+@pytest.mark.parametrize("np_", [1, 2])
+def test_hold_is_setforce_on_the_loading_point(specs, np_):
+    """hold yes zeroes the loading point's force after the ties' load as fix setforce 0 0 0
+    does after the fix: the same pull, bit for bit (positions, velocities, rotations,
+    forces of every atom), and the fix's vector is setforce's load (exactly)."""
+    load = ('print "LOADS $(f_{a}[1]:%.17g) $(f_{a}[2]:%.17g) $(f_{b}[1]:%.17g) $(f_{b}[2]:%.17g)"\n'
+            "run 0 post no\n")
+    held = (pull_deck("fix").replace("fix hold left setforce 0 0 0\nfix pull right setforce 0 0 0\n", "")
+            .replace(GRIPS, GRIPS.replace("${tie_lo}", "${tie_lo} hold yes").replace("${tie_hi}", "${tie_hi} hold yes")))
+    assert "setforce" not in held and held.count("hold yes") == 2
+    out = {}
+    for name, script, a, b in (("setforce", pull_deck("fix"), "hold", "pull"), ("hold", held, "tl", "tr")):
+        script = script.replace("pull.fix.dump id x y vx vy omegaz fx fy", f"pull.{name}.dump id x y vx vy omegaz fx fy tqz")
+        r = run_lmp(script + load.format(a=a, b=b), specs, np=np_)
+        out[name] = (forces(specs / f"pull.{name}.dump"),
+                     [l.split()[1:] for l in r.text.splitlines() if l.startswith("LOADS")][-1])
+    assert np.abs(out["setforce"][0][:, 1]).max() > 0.5      # the pulled point moved
+    np.testing.assert_array_equal(out["hold"][0], out["setforce"][0])
+    assert out["hold"][1] == out["setforce"][1] and float(out["hold"][1][2]) != 0.0
+
+
 def test_pull_to_failure_same_curve_and_broken_walls(tmp_path):
     """The notched RT deck on the small specimen to final failure, both grips side by side."""
     for g in ("bonds", "fix"):
@@ -211,6 +234,9 @@ BAD = {
     "loading point in group": ("fix tl all beam/grip ${lp_left} ${tie_lo}", "is in the fix group all"),
     "not a bond type": ("fix tl tl beam/grip ${lp_left} 999", "tie bond type 999 is not a bond type"),
     "arguments": ("fix tl tl beam/grip ${lp_left}", "Illegal fix beam/grip command"),
+    "hold without value": ("fix tl tl beam/grip ${lp_left} ${tie_lo} hold", "Illegal fix beam/grip command"),
+    "hold value": ("fix tl tl beam/grip ${lp_left} ${tie_lo} hold maybe", "hold must be 'yes' or 'no', got 'maybe'"),
+    "keyword": ("fix tl tl beam/grip ${lp_left} ${tie_lo} grab yes", "Unknown fix beam/grip keyword 'grab'"),
     "empty group": ("group none empty\nfix tl none beam/grip ${lp_left} ${tie_lo}", "group none has no atoms"),
     "after setforce": ("group left id ${lp_left}\nfix hold left setforce 0 0 0\n"
                        "fix tl tl beam/grip ${lp_left} ${tie_lo}", "must be defined before fix setforce hold"),
