@@ -154,10 +154,11 @@ def unit_pull(data, meta, damp=(0.0, 0.0)):
 
 def write_atomfiles(stem, ids, u, what="per unit pull displacement", names=("ux", "uy", "th")):
     """Three LAMMPS atomfiles (variable atomfile) STEM_ux.atom, _uy, _th (radians)."""
+    id_list = np.asarray(ids, np.int64).tolist()
     for k, name in enumerate(names):
         with open(f"{stem}_{name}.atom", "w") as fh:
             fh.write(f"# woodspec elastic_start: {name} {what}\n{len(ids)}\n")
-            np.savetxt(fh, np.column_stack([ids, u[:, k]]), fmt="%d %.12e")
+            fh.write("".join(map("%d %.12e\n".__mod__, zip(id_list, u[:, k].tolist()))))
 
 
 def write_walls_off(stem, pairs):

@@ -11,6 +11,7 @@ writer used by the specimen tool, the examples' scripts, the benchmarks and the 
 
 Readers convert each section or snapshot with one numpy call (no per-row Python).
 """
+import io
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -90,13 +91,16 @@ _SECTION_ROWS = {"Atoms": "natoms", "Velocities": "natoms", "Bonds": "nbonds", "
 
 
 def _table(lines, dtype=float):
-    """One numpy call for rows of equal length (comments after '#' removed)."""
-    words = [ln.split("#", 1)[0].split() for ln in lines]
-    ncol = len(words[0]) if words else 0
-    if any(len(w) != ncol for w in words):
-        raise ValueError("rows of different lengths in a data-file section")
-    flat = np.array([v for w in words for v in w], dtype=float)
-    out = flat.reshape(len(words), ncol)
+    """One numpy call for rows of equal length (comments after '#' removed; numpy's C
+    parser, the same doubles as float() of each word)."""
+    if not lines:
+        return np.zeros((0, 0), np.int64 if dtype is int else float)
+    try:
+        out = np.loadtxt(io.StringIO("\n".join(lines)), dtype=float, comments="#", ndmin=2)
+    except ValueError as e:
+        raise ValueError(f"rows of different lengths in a data-file section ({e})") from None
+    if len(out) != len(lines):
+        raise ValueError("blank or comment-only rows in a data-file section")
     return out.astype(np.int64) if dtype is int else out
 
 
