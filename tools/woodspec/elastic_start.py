@@ -172,7 +172,35 @@ def write_walls_off(stem, pairs):
                 fh.write(f"group es_wall id {a} {b}\ndelete_bonds es_wall multi{how}\ngroup es_wall delete\n")
 
 
-def main(argv=None):
+class KeptFiles:
+    """The parsed specimen files a solver server keeps between calls (one version per
+    path: a file changed on disk is read again); their arrays are read-only."""
+
+    def __init__(self):
+        self.files = {}
+
+    def load(self, path, parse):
+        st = os.stat(path)
+        key = (st.st_ino, st.st_size, st.st_mtime_ns)
+        kept = self.files.get(os.path.realpath(path))
+        if kept is None or kept[0] != key:
+            value = parse(path)
+            for v in (value.values() if isinstance(value, dict) else ()):
+                if isinstance(v, np.ndarray):
+                    v.setflags(write=False)
+            kept = self.files[os.path.realpath(path)] = (key, value)
+        return kept[1]
+
+    def main(self, argv):
+        return main(argv, self)
+
+
+def _read_json(path):
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def parser():
     import argparse
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("data", help="the specimen's LAMMPS data file")
@@ -187,8 +215,21 @@ def main(argv=None):
     ap.add_argument("--walls-off", default=None, metavar="STEM",
                     help="also write STEM_off.lmp / STEM_on.lmp: LAMMPS commands that turn the walls of the "
                     "last --broken dump off and on again (delete_bonds off / undo)")
-    a = ap.parse_args(argv)
-    data = read_data(a.data)
+    ap.add_argument("--serve", default=None, metavar="SOCKET",
+                    help="after the solve, keep a server at the Unix socket SOCKET that answers the next "
+                    "solves of this run (elastic_start_cli.py --via SOCKET ...; --stop SOCKET ends it), "
+                    "with the specimen files parsed once (tools/solver_service.py)")
+    return ap
+
+
+def main(argv=None, kept=None):
+    """The command line; ``kept`` (KeptFiles): a server's parsed files."""
+    a = parser().parse_args(argv)
+    serving = a.serve is not None and kept is None
+    if serving:                # the server keeps what this call parsed (the fork copies it)
+        kept = KeptFiles()
+    load = kept.load if kept is not None else (lambda path, parse: parse(path))
+    data = load(a.data, read_data)
     nb = 0
     if a.broken:
         lists = [broken_pairs(f) for f in a.broken]
@@ -196,8 +237,7 @@ def main(argv=None):
         data, nb = without_walls(data, pairs), len(np.unique(np.sort(pairs, axis=1), axis=0))
         if a.walls_off:
             write_walls_off(a.walls_off, lists[-1])
-    with open(a.json or os.path.splitext(a.data)[0] + ".json") as fh:
-        meta = json.load(fh)
+    meta = load(a.json or os.path.splitext(a.data)[0] + ".json", _read_json)
     try:
         u, d, k, kd = unit_pull(data, meta, a.damp)
     except ValueError as e:    # e.g. broken walls left a node or a piece unconnected
@@ -209,6 +249,9 @@ def main(argv=None):
     print(f"WOODBEAM: elastic start: unit pull solved for {len(u)} atoms"
           + (f" without {nb} broken walls" if a.broken else "") + f", stiffness {k:.6g} nN/um, "
           f"drag offset of the pull load {kd:.6g} nN per um/us")
+    if serving:
+        import solver_service
+        solver_service.serve_in_background(a.serve, kept.main)
     return 0
 
 
