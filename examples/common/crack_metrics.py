@@ -47,8 +47,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from scipy.sparse.csgraph import connected_components
-from scipy.spatial import cKDTree
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
 from woodspec import events as E  # noqa: E402  (the 14 columns of a crack dump)
@@ -63,7 +61,10 @@ def fold(a):
 
 def clusters(xy, link_um=45.0):
     """Cluster label of each midpoint; midpoints closer than link_um are linked."""
+    # scipy where it is used: the plots import this module for bond_thickness only
     from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
     pairs = cKDTree(xy).query_pairs(link_um, output_type="ndarray")
     n = len(xy)
     g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)) if len(pairs) else coo_matrix((n, n))
@@ -111,6 +112,7 @@ def growth_phases(cr, ring_angle, link_um=45.0, local_um=75.0, nphase=3, crack=N
     main = main_crack(cr[:, E.XY], link_um) if crack is None else np.asarray(crack, bool)
     if main.sum() < 3 * nphase:
         return []
+    from scipy.spatial import cKDTree
     p, step = cr[main, E.XY], cr[main, E.STEP]
     tree = cKDTree(p)
     a = np.array([fold(principal_angle(p[tree.query_ball_point(q, local_um)]) - ring_angle) for q in p])

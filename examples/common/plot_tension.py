@@ -9,6 +9,7 @@ OUTDIR/SPEC_cracks.png. The crack picture shades the intact walls by their thick
 broken walls (red: rupture, blue: peeling), so one sees where in the ring a crack runs.
 """
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -52,9 +53,13 @@ def plot_load(spec, out, title):
     ax2.legend(loc="center right")
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
-    png = out / f"{spec}_load_displacement.png"
+    png = load_png(spec, out)
     fig.savefig(png, dpi=120, pil_kwargs=PNG_FAST)
     return png
+
+
+def load_png(spec, out):
+    return out / f"{spec}_load_displacement.png"
 
 
 RING_CMAP = LinearSegmentedColormap.from_list("ring", ["0.8", "0.2"])   # thin walls light, thick dark
@@ -75,11 +80,17 @@ def ring_layer(seg, thickness, intact):
 
 
 def broken_mechanism(bonds, cr):
-    """Mechanism of every bond row (0 = intact) from the crack events."""
-    broken = {}
-    for a, b, mech in zip(cr[:, E.ATOM1].astype(int), cr[:, E.ATOM2].astype(int), cr[:, E.MECH].astype(int)):
-        broken[(min(a, b), max(a, b))] = mech
-    return np.array([broken.get((min(a, b), max(a, b)), 0) for a, b in bonds[:, 2:4]], dtype=int)
+    """Mechanism of every bond row (0 = intact) from the crack events (a wall's last event)."""
+    key = lambda ij: np.sort(ij.astype(np.int64), axis=1) @ np.array([1 << 32, 1])    # noqa: E731
+    kb, ke = key(bonds[:, 2:4]), key(cr[:, E.ATOMS])
+    mech = np.zeros(len(kb), dtype=int)
+    if len(ke):
+        last = len(ke) - 1 - np.unique(ke[::-1], return_index=True)[1]    # as a dict, the last wins
+        order = np.argsort(ke[last])
+        ks, ms = ke[last][order], cr[last, E.MECH].astype(int)[order]
+        pos = np.minimum(np.searchsorted(ks, kb), len(ks) - 1)
+        mech = np.where(ks[pos] == kb, ms[pos], 0)
+    return mech
 
 
 def final_segments(out, bonds):
@@ -119,12 +130,33 @@ def plot_cracks(spec, out, data, title, meta=None):
     return png
 
 
+def side_by_side(first, second):
+    """first() in a forked child (the imports are done: the two figures render on two
+    cores), second() here; second()'s result, after first() succeeded."""
+    if not hasattr(os, "fork"):
+        first()
+        return second()
+    sys.stdout.flush()
+    pid = os.fork()
+    if pid == 0:
+        code = 1
+        try:
+            first()
+            code = 0
+        finally:
+            os._exit(code)
+    try:
+        return second()
+    finally:
+        if os.waitpid(pid, 0)[1] != 0:
+            raise RuntimeError("plot_tension: the load-displacement plot failed (see above)")
+
+
 def main(spec, out):
     out = Path(out)
     title = f"{spec}: " + summary.headline(summary.tension(spec, out))
-    p1 = plot_load(spec, out, title)
-    p2 = plot_cracks(spec, out, f"{spec}.data", title)
-    print(f"WOODBEAM: plots {p1} {p2}")
+    p2 = side_by_side(lambda: plot_load(spec, out, title), lambda: plot_cracks(spec, out, f"{spec}.data", title))
+    print(f"WOODBEAM: plots {load_png(spec, out)} {p2}", flush=True)
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Results at a glance: the one summary of a WOODBEAM run (tension or nail deck).
 
-usage: summary.py tension|nail SPEC OUTDIR [KEY=VALUE ...] [--include FILE]
+usage: summary.py tension|nail SPEC OUTDIR [KEY=VALUE ...] [--include FILE] [--plot]
 
 Reads OUTDIR/SPEC_load_displacement.csv (tension) or OUTDIR/SPEC_radius.csv (nail),
 writes OUTDIR/SPEC_summary.json and prints one line "WOODBEAM: ..." with the same
@@ -137,9 +137,16 @@ def main(argv=None):
     ap.add_argument("--include", metavar="FILE", help="instead of printing the line, write FILE, a LAMMPS input "
                     "that prints it (the decks include it: then the line follows LAMMPS' own buffered screen "
                     "output and goes into the log)")
+    ap.add_argument("--plot", action="store_true", help="tension: first draw the run's plots (plot_tension.py, "
+                    "in this process: one Python start for both)")
     a = ap.parse_args(argv)
     if any("=" not in m for m in a.meta):
         ap.error("metadata must be KEY=VALUE")
+    if a.plot:
+        if a.kind != "tension":
+            ap.error("--plot draws the plots of a tension run")
+        import plot_tension
+        plot_tension.main(a.spec, a.out)
     s = (tension if a.kind == "tension" else nail)(a.spec, a.out, **dict(m.split("=", 1) for m in a.meta))
     json_path = Path(a.out) / f"{a.spec}_summary.json"
     json_path.write_text(json.dumps(s, indent=1) + "\n")
