@@ -69,10 +69,12 @@ def test_tension_deck_equals_three_fixes(tmp_path):
     new = "fix gear all gear disc damp ${damp} ${damp} lattice enforce2d\n"
     assert new in deck
     assert not re.search(r"^fix \S+ \S+ (viscous|enforce2d)", deck, re.M)
+    # the three fixes after the grips' (post_force, as they were)
     old = deck.replace(new, "fix gear all gear disc\n").replace(
-        "fix pull right setforce 0.0 0.0 0.0\n",
-        "fix pull right setforce 0.0 0.0 0.0\nfix damp lattice viscous ${damp}\n"
-        "fix rdamp lattice viscous/sphere ${damp}\nfix 2d all enforce2d\n")
+        "timestep ${dt}\n",
+        "fix damp lattice viscous ${damp}\n"
+        "fix rdamp lattice viscous/sphere ${damp}\nfix 2d all enforce2d\ntimestep ${dt}\n")
+    assert old.count("fix damp lattice viscous") == 1
     (ex / "common" / "tension_old.lmp").write_text(old)
     d = ex / "rt_tension"
     out = {}
