@@ -590,7 +590,7 @@ void FixGear::sync_theta_with_quat()
 /* ----------------------------------------------------------------------
    f_ID = critical timestep estimate (0 if unknown);
    f_ID[1..4] = dt_c, omega_max, omega_max*dt, amplitude growth per step;
-   f_ID[5] = steps of the current (or last) run whose predictor ran in the corrector pass
+   f_ID[5] = steps since the last run setup whose predictor ran in the corrector pass
 ------------------------------------------------------------------------- */
 
 double FixGear::compute_scalar()

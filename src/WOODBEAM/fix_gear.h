@@ -77,7 +77,7 @@ class FixGear : public Fix {
   // 1: the last corrector pass also ran this step's predictor (final_integrate fuses
   // the two passes when nothing reads the corrected state in between)
   int predicted;
-  bigint nfused;    // steps of this run whose predictor ran in the corrector pass (f_ID[5])
+  bigint nfused;    // steps since the last setup whose predictor ran in the corrector pass (f_ID[5])
 
   WoodBeam::Gear::Atoms atoms_of(int nlocal) const;
   WoodBeam::Gear::PassParams pass_params() const;
