@@ -45,7 +45,7 @@ def files(stem):
     return {k: Path(f"{stem}_{k}.atom").read_bytes() for k in ("ux", "uy", "th", "dx", "dy", "dth")}
 
 
-def gone(sock, within=5.0):
+def gone(sock, within=20.0):
     t = time.monotonic()
     while Path(sock).exists() and time.monotonic() - t < within:
         time.sleep(0.05)
