@@ -28,12 +28,13 @@ All runs with three seeds take well over an hour on 2 cores (the six paper-size 
 """
 import argparse
 import csv
+import filecmp
+import functools
 import json
 import math
 import os
 import re
 import shutil
-import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
@@ -46,6 +47,9 @@ REPO = EX.parent
 sys.path.insert(0, str(EX / "common"))
 import crack_metrics  # noqa: E402
 import summary  # noqa: E402
+
+sys.path.insert(0, str(EX))
+import run_record  # noqa: E402
 
 LMP = os.environ.get("WOODBEAM_LMP", str(REPO / "build" / "lmp"))
 CFGS = ["rt", "tr", "rt45"]
@@ -148,32 +152,45 @@ RULE = {r.name: r for r in RULES}
 CALIBRATION_RULES = ("tr_peels", "rt_ruptures", "rt_along_rings")
 
 
+@functools.lru_cache(maxsize=None)
 def commit():
-    try:
-        return subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"], capture_output=True,
-                              text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
+    """This checkout's commit ('+dirty' when its decks, tools or sources differ from it)."""
+    return run_record.checkout_commit(REPO)
 
 
 def scratch(work):
     work.mkdir(parents=True, exist_ok=True)
     ex = work / "examples"
     ex.mkdir(exist_ok=True)
-    # always this checkout's tools (the link may be left by another checkout, or dangle)
-    if os.path.lexists(work / "tools"):
-        os.unlink(work / "tools")
-    os.symlink(REPO / "tools", work / "tools")
-    if (ex / "common").exists():
-        shutil.rmtree(ex / "common")
-    shutil.copytree(EX / "common", ex / "common", ignore=shutil.ignore_patterns("__pycache__"))
+    # always this checkout's tools and common decks (the link may be left by another checkout,
+    # or dangle); left alone when they are already this checkout's, for the runs in flight
+    tools = work / "tools"
+    if not (tools.is_symlink() and os.readlink(tools) == str(REPO / "tools")):
+        if os.path.lexists(tools):
+            os.unlink(tools)
+        os.symlink(REPO / "tools", tools)
+    if not same_files(EX / "common", ex / "common"):
+        shutil.rmtree(ex / "common", ignore_errors=True)
+        shutil.copytree(EX / "common", ex / "common", ignore=shutil.ignore_patterns("__pycache__"))
     return ex
 
 
+def same_files(src, dst):
+    """Whether directory dst holds exactly the files of src (__pycache__ left out), same bytes."""
+    names = sorted(f.name for f in src.iterdir() if f.is_file())
+    if not dst.is_dir() or sorted(f.name for f in dst.iterdir() if f.is_file()) != names:
+        return False
+    match, mismatch, errors = filecmp.cmpfiles(src, dst, names, shallow=False)
+    return not (mismatch or errors)
+
+
 def run(cwd, deck, args=(), log="run.txt"):
+    """One LAMMPS run in cwd; its record (run_record: command, commit, wall and CPU time)
+    in cwd/run_info.json."""
+    cmd = [LMP, "-in", deck, "-log", "log.lammps", *args]
     with open(cwd / log, "w") as out:
-        rc = subprocess.call([LMP, "-in", deck, "-log", "log.lammps", *args], cwd=cwd,
-                             stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+        rc, wall, cpu = run_record.timed_call(cmd, cwd, out)
+    run_record.write(cwd, cmd, commit(), rc, wall, cpu)
     if rc != 0:
         raise RuntimeError(f"{cwd}/{deck} failed, see {cwd}/{log}")
     return cwd
