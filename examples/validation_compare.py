@@ -7,7 +7,8 @@ Reads the per-seed lines of each report (validate.seed_line: RT, TR, RT45 at the
 and the paper size, with the rings turned), the p1 sweep table, the moduli table and the
 nail line, and writes markdown: for each specimen and measure the seed mean and sample
 standard deviation of both reports, their difference and whether it lies within the
-seeds' spread (|new - old| <= the larger of the two standard deviations), the RT45
+seeds' spread (|new - old| <= the larger of the two standard deviations), the seeds'
+peaks, counts and crack angles old -> new, the RT45
 sequence of the crack from the notch per seed (validate.zigzag_verdict), the sweep and the
 moduli old against new. One lattice per report (the paper lattice's single report).
 """
@@ -100,6 +101,19 @@ def means_table(old, new, names):
     return L
 
 
+def per_seed_table(old, new, names):
+    """Markdown rows: per specimen and seed, old -> new of the peak, the counts and the angle."""
+    keys = ("peak_MPa", "n_rupture", "n_peel", "angle_ring_deg")
+    L = ["| specimen | seed | " + " | ".join(f"{MEASURES[k][0]}, {names[0]} → {names[1]}" for k in keys) + " |",
+         "|---|---|" + "---|" * len(keys)]
+    for spec in (s for s in dict.fromkeys(SPECIMENS.values()) if s in old and s in new):
+        for seed in (s for s in old[spec] if s in new[spec]):
+            o, n = old[spec][seed], new[spec][seed]
+            cells = [(MEASURES[k][1].format(o[k]), MEASURES[k][1].format(n[k])) for k in keys]
+            L.append(f"| {spec} | {seed} | " + " | ".join(a if a == b else f"{a} → {b}" for a, b in cells) + " |")
+    return L
+
+
 def sequence_table(old, new, names):
     """Markdown rows: the RT45 sequence of the crack from the notch per specimen and seed."""
     L = [f"| specimen | seed | {names[0]}: early; middle; late (radial / along the rings) | {names[0]}: sequence | "
@@ -130,7 +144,8 @@ def compare(old, new, names):
     L = [f"Seed means ± sample standard deviations (runs in brackets), {names[0]} against {names[1]}; a",
          "difference counts as within the seed spread when it is at most the larger of the two",
          "standard deviations (with three seeds the spread itself is uncertain by about ±50 %).", "",
-         *means_table(o, n, names), "", "### The RT45 sequence of the crack from the notch, per seed", "",
+         *means_table(o, n, names), "", "### Per seed (old → new where they differ)", "",
+         *per_seed_table(o, n, names), "", "### The RT45 sequence of the crack from the notch, per seed", "",
          *sequence_table(o, n, names), ""]
     if old["sweep"] and new["sweep"]:
         L += ["### The p1 sweep (old → new)", "",
