@@ -3,7 +3,7 @@
 
 usage: examples/validate.py [--lattice paper [spruce]] [--seeds 4711 1234 777] [--jobs 2] [--work DIR]
                             [--reuse] [--skip-large] [--skip-calibration] [--skip-moduli] [--skip-nail]
-                            [--out FILE]
+                            [--calibration-only] [--out FILE]
 
 Runs, in a scratch copy of examples/ (default build/validation_runs, tools/ linked; the
 table of runs: plan_runs):
@@ -22,7 +22,11 @@ ruptures and peels, and the crack metrics of examples/common/crack_metrics.py (m
 crack direction relative to the load and to the rings, tortuosity, peeling share),
 and writes the markdown report with the paper's observations beside the numbers; RULES
 decides which of them are reproduced (and picks p1).
---reuse skips runs whose outputs are already in the work directory.
+--reuse skips runs whose outputs are already in the work directory; each run records its
+command, commit and its own wall and CPU time (examples/run_record.py), and the report states
+their sums, so a report assembled from the runs of several sessions says what it cost.
+--calibration-only runs RT and TR and the sweep alone and prints the rule's pick (a new
+lattice's p1 first: every other run depends on it).
 All runs with three seeds take well over an hour on 2 cores (the six paper-size runs
 12-17 min each, two at a time).
 """
@@ -374,8 +378,14 @@ def parse_args(argv=None):
     ap.add_argument("--skip-calibration", action="store_true", help="leave out the p1/p2 sweep and the RT45 p1 runs (34 runs with 3 seeds)")
     ap.add_argument("--skip-large", action="store_true",
                     help="leave out RT45 at the paper size (6 x 3 mm, one run per seed, ~12 min each on one core)")
+    ap.add_argument("--calibration-only", action="store_true",
+                    help="run only what the p1 calibration needs (RT and TR at the decks' p1 and the sweep), "
+                         "print the sweep table and the rule's pick per lattice; no report")
     ap.add_argument("--out", type=Path, default=REPO / "doc" / "validation.md")
-    return ap.parse_args(argv)
+    a = ap.parse_args(argv)
+    if a.calibration_only and a.skip_calibration:
+        ap.error("--calibration-only and --skip-calibration exclude each other")
+    return a
 
 
 # groups of runs (the keys of execute's result)
@@ -397,6 +407,9 @@ def lattice_runs(a, ex, lattice):
     def tension(cfg, seed, p=None, size="default", rings="outward"):
         return tension_job, (ex, cfg, seed, a.reuse, p, size, rings, lattice)
     plan = []
+    if a.calibration_only:
+        return ([("tension", (c, s), *tension(c, s)) for s in a.seeds for c in ("rt", "tr")]
+                + sweep_runs(a, tension, dp))
     if not a.skip_large:
         plan += [("large", s, *tension("rt45", s, size="large")) for s in a.seeds]
         plan += [("inward_large", s, *tension("rt45", s, size="large", rings="inward")) for s in a.seeds]
@@ -409,10 +422,13 @@ def lattice_runs(a, ex, lattice):
     if not a.skip_nail and (EX / "nail" / "in.nail").is_file():
         others += ["nail", *[f"nail_s{sd}" for sd in a.seeds[1:]], "nail_crush"]
     plan += [("other", n, other_job, (ex, n, a.reuse, lattice)) for n in others]
-    if not a.skip_calibration:
-        plan += [("sweep", (c, p, sd), *tension(c, sd, p)) for p in SWEEP for c in ("rt", "tr")
-                 for sd in (a.seeds if p in CAL_ALL_SEEDS else a.seeds[:1]) if p != dp]
-    return plan
+    return plan + ([] if a.skip_calibration else sweep_runs(a, tension, dp))
+
+
+def sweep_runs(a, tension, dp):
+    """The p1/p2 sweep's runs on RT and TR (the decks' p = dp is the default runs')."""
+    return [("sweep", (c, p, sd), *tension(c, sd, p)) for p in SWEEP for c in ("rt", "tr")
+            for sd in (a.seeds if p in CAL_ALL_SEEDS else a.seeds[:1]) if p != dp]
 
 
 def execute(plan, jobs):
@@ -463,14 +479,19 @@ def measure(seeds, dirs, lattice="paper"):
                  if dirs["rt45_p1"] else {},
                  sweep=None, moduli=dirs["other"].get("moduli"), nail=None, lattice=lattice)
     if dirs["sweep"]:
-        m.sweep = {}
-        for (c, p, sd), d in sorted(dirs["sweep"].items(), key=lambda kv: seeds.index(kv[0][2])):
-            m.sweep.setdefault((c, p), []).append(res(d, c))
-        for c in ("rt", "tr"):
-            m.sweep[(c, m.p)] = list(results[c].values())
+        m.sweep = sweep_results(seeds, dirs["sweep"], m.p, {c: list(results[c].values()) for c in ("rt", "tr")}, res)
     if "nail" in dirs["other"]:
         m.nail = nail_measures(seeds, dirs["other"], lattice_tag(lattice))
     return m
+
+
+def sweep_results(seeds, sweep_dirs, dp, at_dp, res):
+    """Measured.sweep, (cfg, p) -> [result of each seed]: res(run directory, cfg) of the
+    sweep's runs, and at_dp[cfg] (the default runs' results) at the decks' p = dp."""
+    sweep = {}
+    for (c, p, sd), d in sorted(sweep_dirs.items(), key=lambda kv: seeds.index(kv[0][2])):
+        sweep.setdefault((c, p), []).append(res(d, c))
+    return {**sweep, **{(c, dp): rs for c, rs in at_dp.items()}}
 
 
 def nail_measures(seeds, odirs, tag=""):
@@ -512,10 +533,15 @@ def figure_name(stem, tag=""):
 def main(argv=None):
     a = parse_args(argv)
     ex = scratch(a.work.resolve())
-    figdir = a.out.parent / "validation"
-    figdir.mkdir(exist_ok=True)
     dirs = execute(plan_runs(a, ex), a.jobs)
     spent = run_record.cost(d for by_group in dirs.values() for g in by_group.values() for d in g.values())
+    if a.calibration_only:
+        for lat in dirs:
+            print_calibration(a.seeds, dirs[lat], lat)
+        print(f"validate.py: {run_record.cost_text(spent)}")
+        return
+    figdir = a.out.parent / "validation"
+    figdir.mkdir(exist_ok=True)
     ms = [measure(a.seeds, dirs[lat], lat) for lat in dirs]
     for m in ms:
         figures(m, dirs[m.lattice], figdir)
@@ -527,6 +553,18 @@ def main(argv=None):
     a.out.write_text("\n".join(report(ms, spent)) + "\n")
     print(f"validate.py: {run_record.cost_text(spent)}")
     print(f"validate.py: wrote {a.out} and {figdir}/")
+
+
+def print_calibration(seeds, dirs, lattice):
+    """--calibration-only: the sweep table of one lattice's runs and the rule's pick."""
+    def res(d, cfg):
+        return tension_result(d, cfg, tag=lattice_tag(lattice))
+    dp = deck_p(lattice)
+    sweep = sweep_results(seeds, dirs["sweep"], dp,
+                          {c: [res(dirs["tension"][(c, s)], c) for s in seeds] for c in ("rt", "tr")}, res)
+    pick = calibration_pick(sweep)
+    print("\n".join([f"validate.py: lattice {lattice}, p1 sweep:", *calibration_table(sweep, dp),
+                     *calibration_text(sweep, pick, len(seeds), lattice)]))
 
 
 # ---------------------------------------------------------------------------

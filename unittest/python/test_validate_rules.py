@@ -319,3 +319,15 @@ def test_compare_reads_the_seed_lines_and_judges_the_shift_by_the_spread():
     seq = {tuple(validate.row_cells(r)[:2]): validate.row_cells(r) for r in validation_compare.sequence_table(o, n, ("a", "b"))[2:]}
     assert seq[("RT45", "1")][3] == "yes" and seq[("RT45", "1")][5] != "yes"
     assert seq[("RT45", "2")][2] == "too few walls" and seq[("RT45", "2")][5] == "yes"
+
+
+def test_calibration_only_plans_rt_tr_and_the_sweep():
+    ex = REPO / "nowhere"
+    a = validate.parse_args(["--seeds", "1", "2", "3", "--calibration-only", "--lattice", "paper", "spruce"])
+    plan = validate.plan_runs(a, ex)
+    full = validate.plan_runs(validate.parse_args(["--seeds", "1", "2", "3", "--lattice", "paper", "spruce"]), ex)
+    want = [r for r in full if r[1] == "sweep" or (r[1] == "tension" and r[2][0] in ("rt", "tr"))]
+    assert sorted((lat, g, k) for lat, g, k, *_ in plan) == sorted((lat, g, k) for lat, g, k, *_ in want)
+    assert len(plan) == 2 * (6 + 28)
+    with pytest.raises(SystemExit):
+        validate.parse_args(["--calibration-only", "--skip-calibration"])
