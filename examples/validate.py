@@ -334,7 +334,9 @@ def tension_result(d, cfg, size="default", stem=None, tag=""):
     m["phases_notch"] = crack_metrics.growth_phases(cr, ring, crack=nc)
     m["init_notch"] = crack_metrics.initiation_near(cr, tip, meta["notch"]["depth_um"])
     # load at the held end / at the pulled end on the rise to the peak (1 = quasi-static)
-    balance = float(crack_metrics.rise_balance(ld).mean()) if "load_left_nN" in ld.dtype.names else np.nan
+    # NaN when no sample lies on the rise (RT's elastic pre-load starts at ~95 % of the peak)
+    rise = crack_metrics.rise_balance(ld) if "load_left_nN" in ld.dtype.names else []
+    balance = float(np.mean(rise)) if len(rise) else np.nan
     return dict(ld=ld, peak_nN=pk["peak_load_nN"], peak_MPa=pk["peak_stress_MPa"], disp_peak_um=pk["disp_at_peak_um"],
                 final_ratio=float(ld["load_nN"][-1] / pk["peak_load_nN"]), balance=balance, **m)
 
@@ -357,8 +359,14 @@ def plot_curves(results, seeds, png):
     fig.savefig(png, dpi=110)
 
 
+NA = "n/a"        # a measure without samples (e.g. the load balance on the rise of RT's elastic start)
+
+
 def fmt(vals, f="{:.3g}"):
+    """'mean ± sd (n)' of vals in format f (one value: itself; all NaN: NA)."""
     v = np.array(vals, float)
+    if np.isnan(v).all():
+        return NA
     if len(v) == 1:
         return f.format(v[0])
     return (f + " ± " + f).format(v.mean(), v.std(ddof=1)) + f" ({len(v)})"
@@ -678,7 +686,8 @@ def tension_section(results, means, tag=""):
          "nearest the notch tip (the paper describes that crack; the main crack can be another one);",
          "its phases are measured the same way. Held/pulled end load: the ratio of the loads of the two",
          "loading points, mean over the samples at 30-90 % of the peak load before the peak",
-         "(1 = quasi-static; the difference is the drag and inertia of the moving nodes).", "",
+         "(1 = quasi-static; the difference is the drag and inertia of the moving nodes; n/a: no sample",
+         "there, as in RT, whose elastic pre-load starts at about 95 % of the peak load).", "",
          "| config | peak stress (MPa) | held/pulled end load, rise to the peak | disp. at peak (µm) | ruptures | peels | "
          "peel share | crack angle to load (°) | crack angle to rings (°) | tortuosity |",
          "|---|---|---|---|---|---|---|---|---|---|"]
@@ -807,7 +816,8 @@ def phases_text(ph):
 
 
 def seed_line(s, r):
-    return (f"seed {s}: peak {r['peak_MPa']:.3f} MPa (held/pulled end on the rise {r['balance']:.3f}), {r['n_rupture']} ruptures, "
+    bal = NA if np.isnan(r["balance"]) else f"{r['balance']:.3f}"
+    return (f"seed {s}: peak {r['peak_MPa']:.3f} MPa (held/pulled end on the rise {bal}), {r['n_rupture']} ruptures, "
             f"{r['n_peel']} peels, angle to load {r.get('angle_load_deg', np.nan):.0f}°, "
             f"to rings {r.get('angle_ring_deg', np.nan):.0f}°, tortuosity {r.get('tortuosity', np.nan):.2f}, "
             f"final/peak load {r['final_ratio']:.2f}, main-crack growth phases radial / along rings "

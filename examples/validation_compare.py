@@ -50,7 +50,8 @@ def seed_results(line):
     """{seed: result} of one per-seed line of a report."""
     out = {}
     for m in SEED.finditer(line):
-        r = {k: float(v) for k, v in m.groupdict().items() if k not in ("seed", "phases")}
+        r = {k: float("nan" if v == validate.NA else v) for k, v in m.groupdict().items()
+             if k not in ("seed", "phases")}
         r["peel_share"] = r["n_peel"] / max(r["n_rupture"] + r["n_peel"], 1)
         r["phases_notch"] = phases(m["phases"])
         out[int(m["seed"])] = r
