@@ -16,22 +16,35 @@ from pathlib import Path
 
 INFO = "run_info.json"
 # the parts of the checkout that decide a run's result (git pathspecs; the report scripts
-# do not)
-RUN_PATHS = ("examples", "tools", "src", "cmake", ":(exclude)examples/validate.py",
-             ":(exclude)examples/run_record.py")
+# examples/*.py do not, the decks and their scripts are in examples' subfolders)
+RUN_PATHS = ("examples", "tools", "src", "cmake", ":(exclude,glob)examples/*.py")
+
+
+def git(repo, *args):
+    return subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True,
+                          check=True).stdout.strip()
 
 
 def checkout_commit(repo):
     """'<short hash>' of repo's HEAD, '+dirty' appended when RUN_PATHS differ from it."""
-    def git(*args):
-        return subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True,
-                              check=True).stdout.strip()
     try:
-        head = git("rev-parse", "--short", "HEAD")
-        dirty = git("status", "--porcelain", "--untracked-files=no", "--", *RUN_PATHS)
+        head = git(repo, "rev-parse", "--short", "HEAD")
+        dirty = git(repo, "status", "--porcelain", "--untracked-files=no", "--", *RUN_PATHS)
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
     return head + ("+dirty" if dirty else "")
+
+
+def decks_commit(repo, commit):
+    """The last commit up to ``commit`` that changed RUN_PATHS (runs at two commits with the
+    same decks commit ran the same decks, tools and sources); ``commit`` itself when repo
+    does not know it or it was dirty."""
+    if commit.endswith("+dirty") or commit == "unknown":
+        return commit
+    try:
+        return git(repo, "log", "-1", "--format=%h", commit, "--", *RUN_PATHS) or commit
+    except (OSError, subprocess.CalledProcessError):
+        return commit
 
 
 def timed_call(cmd, cwd, out):
@@ -58,13 +71,19 @@ def read(run_dir):
     return json.loads(f.read_text()) if f.is_file() else None
 
 
-def cost(run_dirs):
+def cost(run_dirs, repo=None):
     """The summed records of run_dirs (each counted once): dict(n, unrecorded, wall_s, cpu_s,
-    commits = Counter of the commits)."""
+    commits = Counter of the commits, decks = Counter of their decks_commit in repo, or None
+    without repo)."""
     infos = [read(d) for d in dict.fromkeys(Path(d) for d in run_dirs)]
     have = [i for i in infos if i]
+    commits = Counter(i["commit"] for i in have)
+    decks = None
+    if repo is not None:
+        of = {c: decks_commit(repo, c) for c in commits}
+        decks = Counter(of[i["commit"]] for i in have)
     return dict(n=len(infos), unrecorded=len(infos) - len(have), wall_s=sum(i["wall_s"] for i in have),
-                cpu_s=sum(i["cpu_s"] for i in have), commits=Counter(i["commit"] for i in have))
+                cpu_s=sum(i["cpu_s"] for i in have), commits=commits, decks=decks)
 
 
 def hours(s):
@@ -78,6 +97,9 @@ def cost_text(c):
            f"in total (the sum of each run's own times, `{INFO}` in its run directory; runs two at a time at low "
            f"priority on a shared machine, so the wall times are upper bounds)")
     txt += f"; commits: {at}" if at else ""
+    if c.get("decks") and at:
+        txt += ("; their decks, tools and sources (the last commit that changed them): "
+                + ", ".join(f"{n} runs at {k}" for k, n in c["decks"].most_common()))
     if c["unrecorded"]:
         txt += f"; {c['unrecorded']} runs have no record (made before validate.py kept one) and are not in the sums"
     return txt + "."

@@ -540,9 +540,10 @@ def figure_name(stem, tag=""):
 
 def main(argv=None):
     a = parse_args(argv)
+    commit()          # the checkout's commit when the decks are copied, recorded by every run
     ex = scratch(a.work.resolve())
     dirs = execute(plan_runs(a, ex), a.jobs)
-    spent = run_record.cost(d for by_group in dirs.values() for g in by_group.values() for d in g.values())
+    spent = run_record.cost((d for by_group in dirs.values() for g in by_group.values() for d in g.values()), REPO)
     if a.calibration_only:
         for lat in dirs:
             print_calibration(a.seeds, dirs[lat], lat)
