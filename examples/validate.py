@@ -3,7 +3,7 @@
 
 usage: examples/validate.py [--lattice paper [spruce]] [--seeds 4711 1234 777] [--jobs 2] [--work DIR]
                             [--reuse] [--skip-large] [--skip-calibration] [--skip-moduli] [--skip-nail]
-                            [--calibration-only] [--out FILE]
+                            [--reuse-only] [--calibration-only] [--out FILE]
 
 Runs, in a scratch copy of examples/ (default build/validation_runs, tools/ linked; the
 table of runs: plan_runs):
@@ -25,6 +25,7 @@ decides which of them are reproduced (and picks p1).
 --reuse skips runs whose outputs are already in the work directory; each run records its
 command, commit and its own wall and CPU time (examples/run_record.py), and the report states
 their sums, so a report assembled from the runs of several sessions says what it cost.
+--reuse-only starts no run and reports the finished ones (runs still in flight left out).
 --calibration-only runs RT and TR and the sweep alone and prints the rule's pick (a new
 lattice's p1 first: every other run depends on it).
 All runs with three seeds take well over an hour on 2 cores (the six paper-size runs
@@ -216,6 +217,8 @@ def tension_job(ex, cfg, seed, reuse, p=None, size="default", rings="outward", l
     csv = d / "out" / f"{base}_{size}{tag}_load_displacement.csv"
     if reuse and csv.is_file() and (d / "out" / "cracks.final.dump").is_file():
         return d
+    if reuse == ONLY:
+        return None
     d.mkdir(exist_ok=True)
     shutil.copy(EX / f"{cfg}_tension" / f"in.{cfg}_tension", d)
     args = ["-var", "seed", str(seed), "-var", "size", size, "-var", "lattice", lattice]
@@ -237,6 +240,8 @@ def other_job(ex, name, reuse, lattice="paper"):
     done = d / "out" / ("moduli.md" if name == "moduli" else "cracks.final.dump")
     if reuse and done.is_file():
         return d
+    if reuse == ONLY:
+        return None
     if d.exists():
         shutil.rmtree(d)
     shutil.copytree(EX / src, d, ignore=shutil.ignore_patterns("out", "*.data", "*.json", "*.vars",
@@ -381,6 +386,9 @@ def parse_args(argv=None):
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--work", type=Path, default=REPO / "build" / "validation_runs")
     ap.add_argument("--reuse", action="store_true")
+    ap.add_argument("--reuse-only", action="store_true",
+                    help="start no run: the report of the finished runs alone (a paper-size or rings-turned "
+                         "RT45 seed not finished is left out; the default-size runs must all be there)")
     ap.add_argument("--skip-moduli", action="store_true")
     ap.add_argument("--skip-nail", action="store_true")
     ap.add_argument("--skip-calibration", action="store_true", help="leave out the p1/p2 sweep and the RT45 p1 runs (34 runs with 3 seeds)")
@@ -393,8 +401,12 @@ def parse_args(argv=None):
     a = ap.parse_args(argv)
     if a.calibration_only and a.skip_calibration:
         ap.error("--calibration-only and --skip-calibration exclude each other")
+    if a.reuse_only:
+        a.reuse = ONLY
     return a
 
+
+ONLY = "only"     # --reuse-only: the jobs return the finished runs, start none
 
 # groups of runs (the keys of execute's result)
 GROUPS = ("large", "inward_large", "inward", "rt45_p1", "tension", "other", "sweep")
@@ -445,7 +457,9 @@ def execute(plan, jobs):
     with ThreadPoolExecutor(jobs) as pool:
         futs = [(lat, g, k, pool.submit(job, *args)) for lat, g, k, job, args in plan]
         for lat, g, k, f in futs:
-            dirs[lat][g][k] = f.result()
+            d = f.result()
+            if d is not None:       # None: not finished, --reuse-only
+                dirs[lat][g][k] = d
     return dirs
 
 

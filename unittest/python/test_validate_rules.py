@@ -364,3 +364,17 @@ def test_calibration_only_plans_rt_tr_and_the_sweep():
     assert len(plan) == 2 * (6 + 28)
     with pytest.raises(SystemExit):
         validate.parse_args(["--calibration-only", "--skip-calibration"])
+
+
+def test_reuse_only_starts_no_run_and_keeps_the_finished_ones(tmp_path, monkeypatch):
+    ex = tmp_path / "examples"
+    ex.mkdir()
+    a = validate.parse_args(["--seeds", "1", "2", "--reuse-only", "--skip-calibration", "--skip-moduli", "--skip-nail"])
+    assert a.reuse == validate.ONLY
+    done = ex / validate.tension_run_name("rt45", 2, size="large")
+    (done / "out").mkdir(parents=True)
+    (done / "out" / "rt45_large_load_displacement.csv").write_text("")
+    (done / "out" / "cracks.final.dump").write_text("")
+    monkeypatch.setattr(validate, "run", lambda *args: pytest.fail("--reuse-only started a run"))
+    dirs = validate.execute(validate.plan_runs(a, ex), 2)["paper"]
+    assert dirs["large"] == {2: done} and dirs["tension"] == {} and dirs["inward_large"] == {}
