@@ -534,10 +534,10 @@ def figures(m, dirs, figdir):
     load-displacement curves."""
     seeds, t = m.seeds, m.tag
     if dirs["inward_large"]:
-        shutil.copy(dirs["inward_large"][seeds[0]] / "out" / f"rt45_inward_large{t}_cracks.png",
+        shutil.copy(next(iter(dirs["inward_large"].values())) / "out" / f"rt45_inward_large{t}_cracks.png",
                     figdir / figure_name("rt45_inward_large_cracks", t))
     if m.large:
-        shutil.copy(dirs["large"][seeds[0]] / "out" / f"rt45_large{t}_cracks.png",
+        shutil.copy(next(iter(dirs["large"].values())) / "out" / f"rt45_large{t}_cracks.png",
                     figdir / figure_name("rt45_large_cracks", t))
     plot_curves(m.results, seeds, figdir / figure_name("load_displacement", t))
     for c in CFGS:
@@ -757,7 +757,7 @@ def config_sections(m):
                   "The paper's specimen: 2.5 times the default in every length, so the crack from the notch",
                   "crosses about two rings before it reaches the far edge (one at the default size).", "",
                   f"![rt45 large cracks](validation/{figure_name('rt45_large_cracks', m.tag)})", "",
-                  "Per seed: " + "; ".join(seed_line(s, m.large[s]) for s in m.seeds) + ".", ""]
+                  "Per seed: " + "; ".join(seed_line(s, r) for s, r in m.large.items()) + ".", ""]
         if c == "rt45":
             L += rt45_study(m.inward, m.inward_large, {m.p[0]: m.results["rt45"], **m.p45}, m.p[0], m.tag)
     return L
