@@ -87,17 +87,28 @@ def mean_sd(rs, k):
     return v.mean(), (v.std(ddof=1) if len(v) > 1 else np.nan)
 
 
+def shift_verdict(old, new, sds):
+    """Whether new - old lies within the seed spread (the larger standard deviation)."""
+    if old == new:
+        return "yes (the same)"
+    sds = [x for x in sds if not np.isnan(x)]
+    if not sds:
+        return "one seed: no spread"
+    return "yes" if abs(new - old) <= max(sds) else f"no ({abs(new - old) / max(sds):.1f} sd)"
+
+
 def means_table(old, new, names):
     """Markdown rows: per specimen and measure, old and new seed mean ± sd and the verdict."""
     L = [f"| specimen | measure | {names[0]} | {names[1]} | new - old | within the seed spread? |",
          "|---|---|---|---|---|---|"]
     for spec in (s for s in dict.fromkeys(SPECIMENS.values()) if s in old and s in new):
+        seeds = [s for s in old[spec] if s in new[spec]]          # the same seeds on both sides
+        o, n = ({s: rep[spec][s] for s in seeds} for rep in (old, new))
         for k, (label, f) in MEASURES.items():
-            (mo, so), (mn, sn) = mean_sd(old[spec], k), mean_sd(new[spec], k)
-            spread = np.nanmax([so, sn])
-            ok = "yes" if abs(mn - mo) <= spread else f"no ({abs(mn - mo) / spread:.1f} sd)"
+            (mo, so), (mn, sn) = mean_sd(o, k), mean_sd(n, k)
+            ok = shift_verdict(mo, mn, [so, sn])
             cell = lambda m, s, n: f"{f.format(m)} ± {f.format(s)} ({n})"
-            L.append(f"| {spec} | {label} | {cell(mo, so, len(old[spec]))} | {cell(mn, sn, len(new[spec]))} | "
+            L.append(f"| {spec} | {label} | {cell(mo, so, len(seeds))} | {cell(mn, sn, len(seeds))} | "
                      f"{f.format(mn - mo)} | {ok} |")
     return L
 
@@ -124,8 +135,8 @@ def sequence_table(old, new, names):
             cells = []
             for rep in (old, new):
                 r = rep[spec].get(seed)
-                ph = "; ".join(f"{p['radial']:.2f} / {p['along_rings']:.2f}" for p in r["phases_notch"]) if r else ""
-                cells += [ph or "too few walls", validate.zigzag_verdict({seed: r}) if r else "not run"]
+                ph = "; ".join(f"{p['radial']:.2f} / {p['along_rings']:.2f}" for p in r["phases_notch"]) if r else None
+                cells += ["not run", ""] if r is None else [ph or "too few walls", validate.zigzag_verdict({seed: r})]
             L.append(f"| {spec} | {seed} | " + " | ".join(cells) + " |")
     return L
 
@@ -142,9 +153,9 @@ def keyed_table(old, new, names, head):
 def compare(old, new, names):
     """The markdown lines of the comparison of two read_report results."""
     o, n = old["specimens"], new["specimens"]
-    L = [f"Seed means ± sample standard deviations (runs in brackets), {names[0]} against {names[1]}; a",
-         "difference counts as within the seed spread when it is at most the larger of the two",
-         "standard deviations (with three seeds the spread itself is uncertain by about ±50 %).", "",
+    L = [f"Seed means ± sample standard deviations (runs in brackets), {names[0]} against {names[1]}, over the",
+         "seeds both reports have; a difference counts as within the seed spread when it is at most the",
+         "larger of the two standard deviations (with three seeds the spread itself is uncertain by about ±50 %).", "",
          *means_table(o, n, names), "", "### Per seed (old → new where they differ)", "",
          *per_seed_table(o, n, names), "", "### The RT45 sequence of the crack from the notch, per seed", "",
          *sequence_table(o, n, names), ""]

@@ -348,6 +348,8 @@ def test_compare_reads_the_seed_lines_and_judges_the_shift_by_the_spread():
     assert o["RT45"][1]["phases_notch"] == old["RT45"][1]["phases_notch"] and o["RT45"][2]["phases_notch"] == []
     rows = {tuple(validate.row_cells(r)[:2]): validate.row_cells(r) for r in validation_compare.means_table(o, n, ("a", "b"))[2:]}
     assert rows[("RT", "peak stress (MPa)")][-1] == "yes"             # +0.01 against sd 0.028
+    assert rows[("RT", "peels")][-1] == "yes (the same)"
+    assert validation_compare.shift_verdict(1.0, 2.0, [np.nan, np.nan]) == "one seed: no spread"
     assert rows[("RT", "ruptures")][-1] == "no (3.2 sd)"                # +45 against sd 14.1 (old), 7.1 (new)
     seq = {tuple(validate.row_cells(r)[:2]): validate.row_cells(r) for r in validation_compare.sequence_table(o, n, ("a", "b"))[2:]}
     assert seq[("RT45", "1")][3] == "yes" and seq[("RT45", "1")][5] != "yes"
