@@ -368,13 +368,16 @@ NA = "n/a"        # a measure without samples (e.g. the load balance on the rise
 
 
 def fmt(vals, f="{:.3g}"):
-    """'mean ± sd (n)' of vals in format f (one value: itself; all NaN: NA)."""
+    """'mean ± sd (n)' of vals in format f (one value: itself; all NaN: NA; NaN values left
+    out and counted: '(n of N)')."""
     v = np.array(vals, float)
-    if np.isnan(v).all():
+    ok = v[~np.isnan(v)]
+    if len(ok) == 0:
         return NA
-    if len(v) == 1:
-        return f.format(v[0])
-    return (f + " ± " + f).format(v.mean(), v.std(ddof=1)) + f" ({len(v)})"
+    of = f" ({len(ok)} of {len(v)})" if len(ok) < len(v) else ""
+    if len(ok) == 1:
+        return f.format(ok[0]) + of
+    return (f + " ± " + f).format(ok.mean(), ok.std(ddof=1)) + (of or f" ({len(ok)})")
 
 
 

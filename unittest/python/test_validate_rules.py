@@ -308,6 +308,8 @@ def test_decks_commit_is_the_last_change_of_what_decides_the_runs(tmp_path):
 def test_fmt_of_a_measure_without_samples():
     assert validate.fmt([np.nan, np.nan]) == "n/a" and validate.fmt([np.nan]) == "n/a"
     assert validate.fmt([1.0, 3.0], "{:.1f}") == "2.0 ± 1.4 (2)"
+    assert validate.fmt([np.nan, 0.99, np.nan], "{:.2f}") == "0.99 (1 of 3)"
+    assert validate.fmt([1.0, np.nan, 3.0], "{:.1f}") == "2.0 ± 1.4 (2 of 3)"
 
 
 def test_scratch_keeps_identical_common_files(tmp_path):
