@@ -3,7 +3,7 @@
 
 usage: examples/validate.py [--lattice paper [spruce]] [--seeds 4711 1234 777] [--jobs 2] [--work DIR]
                             [--reuse] [--skip-large] [--skip-calibration] [--skip-moduli] [--skip-nail]
-                            [--out FILE]
+                            [--reuse-only] [--calibration-only] [--out FILE]
 
 Runs, in a scratch copy of examples/ (default build/validation_runs, tools/ linked; the
 table of runs: plan_runs):
@@ -22,18 +22,24 @@ ruptures and peels, and the crack metrics of examples/common/crack_metrics.py (m
 crack direction relative to the load and to the rings, tortuosity, peeling share),
 and writes the markdown report with the paper's observations beside the numbers; RULES
 decides which of them are reproduced (and picks p1).
---reuse skips runs whose outputs are already in the work directory.
+--reuse skips runs whose outputs are already in the work directory; each run records its
+command, commit and its own wall and CPU time (examples/run_record.py), and the report states
+their sums, so a report assembled from the runs of several sessions says what it cost.
+--reuse-only starts no run and reports the finished ones (runs still in flight left out).
+--calibration-only runs RT and TR and the sweep alone and prints the rule's pick (a new
+lattice's p1 first: every other run depends on it).
 All runs with three seeds take well over an hour on 2 cores (the six paper-size runs
 12-17 min each, two at a time).
 """
 import argparse
 import csv
+import filecmp
+import functools
 import json
 import math
 import os
 import re
 import shutil
-import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
@@ -46,6 +52,9 @@ REPO = EX.parent
 sys.path.insert(0, str(EX / "common"))
 import crack_metrics  # noqa: E402
 import summary  # noqa: E402
+
+sys.path.insert(0, str(EX))
+import run_record  # noqa: E402
 
 LMP = os.environ.get("WOODBEAM_LMP", str(REPO / "build" / "lmp"))
 CFGS = ["rt", "tr", "rt45"]
@@ -148,32 +157,45 @@ RULE = {r.name: r for r in RULES}
 CALIBRATION_RULES = ("tr_peels", "rt_ruptures", "rt_along_rings")
 
 
+@functools.lru_cache(maxsize=None)
 def commit():
-    try:
-        return subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"], capture_output=True,
-                              text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
+    """This checkout's commit ('+dirty' when its decks, tools or sources differ from it)."""
+    return run_record.checkout_commit(REPO)
 
 
 def scratch(work):
     work.mkdir(parents=True, exist_ok=True)
     ex = work / "examples"
     ex.mkdir(exist_ok=True)
-    # always this checkout's tools (the link may be left by another checkout, or dangle)
-    if os.path.lexists(work / "tools"):
-        os.unlink(work / "tools")
-    os.symlink(REPO / "tools", work / "tools")
-    if (ex / "common").exists():
-        shutil.rmtree(ex / "common")
-    shutil.copytree(EX / "common", ex / "common", ignore=shutil.ignore_patterns("__pycache__"))
+    # always this checkout's tools and common decks (the link may be left by another checkout,
+    # or dangle); left alone when they are already this checkout's, for the runs in flight
+    tools = work / "tools"
+    if not (tools.is_symlink() and os.readlink(tools) == str(REPO / "tools")):
+        if os.path.lexists(tools):
+            os.unlink(tools)
+        os.symlink(REPO / "tools", tools)
+    if not same_files(EX / "common", ex / "common"):
+        shutil.rmtree(ex / "common", ignore_errors=True)
+        shutil.copytree(EX / "common", ex / "common", ignore=shutil.ignore_patterns("__pycache__"))
     return ex
 
 
+def same_files(src, dst):
+    """Whether directory dst holds exactly the files of src (__pycache__ left out), same bytes."""
+    names = sorted(f.name for f in src.iterdir() if f.is_file())
+    if not dst.is_dir() or sorted(f.name for f in dst.iterdir() if f.is_file()) != names:
+        return False
+    match, mismatch, errors = filecmp.cmpfiles(src, dst, names, shallow=False)
+    return not (mismatch or errors)
+
+
 def run(cwd, deck, args=(), log="run.txt"):
+    """One LAMMPS run in cwd; its record (run_record: command, commit, wall and CPU time)
+    in cwd/run_info.json."""
+    cmd = [LMP, "-in", deck, "-log", "log.lammps", *args]
     with open(cwd / log, "w") as out:
-        rc = subprocess.call([LMP, "-in", deck, "-log", "log.lammps", *args], cwd=cwd,
-                             stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+        rc, wall, cpu = run_record.timed_call(cmd, cwd, out)
+    run_record.write(cwd, cmd, commit(), rc, wall, cpu)
     if rc != 0:
         raise RuntimeError(f"{cwd}/{deck} failed, see {cwd}/{log}")
     return cwd
@@ -195,6 +217,8 @@ def tension_job(ex, cfg, seed, reuse, p=None, size="default", rings="outward", l
     csv = d / "out" / f"{base}_{size}{tag}_load_displacement.csv"
     if reuse and csv.is_file() and (d / "out" / "cracks.final.dump").is_file():
         return d
+    if reuse == ONLY:
+        return None
     d.mkdir(exist_ok=True)
     shutil.copy(EX / f"{cfg}_tension" / f"in.{cfg}_tension", d)
     args = ["-var", "seed", str(seed), "-var", "size", size, "-var", "lattice", lattice]
@@ -216,6 +240,8 @@ def other_job(ex, name, reuse, lattice="paper"):
     done = d / "out" / ("moduli.md" if name == "moduli" else "cracks.final.dump")
     if reuse and done.is_file():
         return d
+    if reuse == ONLY:
+        return None
     if d.exists():
         shutil.rmtree(d)
     shutil.copytree(EX / src, d, ignore=shutil.ignore_patterns("out", "*.data", "*.json", "*.vars",
@@ -313,7 +339,9 @@ def tension_result(d, cfg, size="default", stem=None, tag=""):
     m["phases_notch"] = crack_metrics.growth_phases(cr, ring, crack=nc)
     m["init_notch"] = crack_metrics.initiation_near(cr, tip, meta["notch"]["depth_um"])
     # load at the held end / at the pulled end on the rise to the peak (1 = quasi-static)
-    balance = float(crack_metrics.rise_balance(ld).mean()) if "load_left_nN" in ld.dtype.names else np.nan
+    # NaN when no sample lies on the rise (RT's elastic pre-load starts at ~95 % of the peak)
+    rise = crack_metrics.rise_balance(ld) if "load_left_nN" in ld.dtype.names else []
+    balance = float(np.mean(rise)) if len(rise) else np.nan
     return dict(ld=ld, peak_nN=pk["peak_load_nN"], peak_MPa=pk["peak_stress_MPa"], disp_peak_um=pk["disp_at_peak_um"],
                 final_ratio=float(ld["load_nN"][-1] / pk["peak_load_nN"]), balance=balance, **m)
 
@@ -336,11 +364,20 @@ def plot_curves(results, seeds, png):
     fig.savefig(png, dpi=110)
 
 
+NA = "n/a"        # a measure without samples (e.g. the load balance on the rise of RT's elastic start)
+
+
 def fmt(vals, f="{:.3g}"):
+    """'mean ± sd (n)' of vals in format f (one value: itself; all NaN: NA; NaN values left
+    out and counted: '(n of N)')."""
     v = np.array(vals, float)
-    if len(v) == 1:
-        return f.format(v[0])
-    return (f + " ± " + f).format(v.mean(), v.std(ddof=1)) + f" ({len(v)})"
+    ok = v[~np.isnan(v)]
+    if len(ok) == 0:
+        return NA
+    of = f" ({len(ok)} of {len(v)})" if len(ok) < len(v) else ""
+    if len(ok) == 1:
+        return f.format(ok[0]) + of
+    return (f + " ± " + f).format(ok.mean(), ok.std(ddof=1)) + (of or f" ({len(ok)})")
 
 
 
@@ -352,14 +389,27 @@ def parse_args(argv=None):
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--work", type=Path, default=REPO / "build" / "validation_runs")
     ap.add_argument("--reuse", action="store_true")
+    ap.add_argument("--reuse-only", action="store_true",
+                    help="start no run: the report of the finished runs alone (a paper-size or rings-turned "
+                         "RT45 seed not finished is left out; the default-size runs must all be there)")
     ap.add_argument("--skip-moduli", action="store_true")
     ap.add_argument("--skip-nail", action="store_true")
     ap.add_argument("--skip-calibration", action="store_true", help="leave out the p1/p2 sweep and the RT45 p1 runs (34 runs with 3 seeds)")
     ap.add_argument("--skip-large", action="store_true",
                     help="leave out RT45 at the paper size (6 x 3 mm, one run per seed, ~12 min each on one core)")
+    ap.add_argument("--calibration-only", action="store_true",
+                    help="run only what the p1 calibration needs (RT and TR at the decks' p1 and the sweep), "
+                         "print the sweep table and the rule's pick per lattice; no report")
     ap.add_argument("--out", type=Path, default=REPO / "doc" / "validation.md")
-    return ap.parse_args(argv)
+    a = ap.parse_args(argv)
+    if a.calibration_only and a.skip_calibration:
+        ap.error("--calibration-only and --skip-calibration exclude each other")
+    if a.reuse_only:
+        a.reuse = ONLY
+    return a
 
+
+ONLY = "only"     # --reuse-only: the jobs return the finished runs, start none
 
 # groups of runs (the keys of execute's result)
 GROUPS = ("large", "inward_large", "inward", "rt45_p1", "tension", "other", "sweep")
@@ -380,6 +430,9 @@ def lattice_runs(a, ex, lattice):
     def tension(cfg, seed, p=None, size="default", rings="outward"):
         return tension_job, (ex, cfg, seed, a.reuse, p, size, rings, lattice)
     plan = []
+    if a.calibration_only:
+        return ([("tension", (c, s), *tension(c, s)) for s in a.seeds for c in ("rt", "tr")]
+                + sweep_runs(a, tension, dp))
     if not a.skip_large:
         plan += [("large", s, *tension("rt45", s, size="large")) for s in a.seeds]
         plan += [("inward_large", s, *tension("rt45", s, size="large", rings="inward")) for s in a.seeds]
@@ -392,10 +445,13 @@ def lattice_runs(a, ex, lattice):
     if not a.skip_nail and (EX / "nail" / "in.nail").is_file():
         others += ["nail", *[f"nail_s{sd}" for sd in a.seeds[1:]], "nail_crush"]
     plan += [("other", n, other_job, (ex, n, a.reuse, lattice)) for n in others]
-    if not a.skip_calibration:
-        plan += [("sweep", (c, p, sd), *tension(c, sd, p)) for p in SWEEP for c in ("rt", "tr")
-                 for sd in (a.seeds if p in CAL_ALL_SEEDS else a.seeds[:1]) if p != dp]
-    return plan
+    return plan + ([] if a.skip_calibration else sweep_runs(a, tension, dp))
+
+
+def sweep_runs(a, tension, dp):
+    """The p1/p2 sweep's runs on RT and TR (the decks' p = dp is the default runs')."""
+    return [("sweep", (c, p, sd), *tension(c, sd, p)) for p in SWEEP for c in ("rt", "tr")
+            for sd in (a.seeds if p in CAL_ALL_SEEDS else a.seeds[:1]) if p != dp]
 
 
 def execute(plan, jobs):
@@ -404,7 +460,9 @@ def execute(plan, jobs):
     with ThreadPoolExecutor(jobs) as pool:
         futs = [(lat, g, k, pool.submit(job, *args)) for lat, g, k, job, args in plan]
         for lat, g, k, f in futs:
-            dirs[lat][g][k] = f.result()
+            d = f.result()
+            if d is not None:       # None: not finished, --reuse-only
+                dirs[lat][g][k] = d
     return dirs
 
 
@@ -446,14 +504,19 @@ def measure(seeds, dirs, lattice="paper"):
                  if dirs["rt45_p1"] else {},
                  sweep=None, moduli=dirs["other"].get("moduli"), nail=None, lattice=lattice)
     if dirs["sweep"]:
-        m.sweep = {}
-        for (c, p, sd), d in sorted(dirs["sweep"].items(), key=lambda kv: seeds.index(kv[0][2])):
-            m.sweep.setdefault((c, p), []).append(res(d, c))
-        for c in ("rt", "tr"):
-            m.sweep[(c, m.p)] = list(results[c].values())
+        m.sweep = sweep_results(seeds, dirs["sweep"], m.p, {c: list(results[c].values()) for c in ("rt", "tr")}, res)
     if "nail" in dirs["other"]:
         m.nail = nail_measures(seeds, dirs["other"], lattice_tag(lattice))
     return m
+
+
+def sweep_results(seeds, sweep_dirs, dp, at_dp, res):
+    """Measured.sweep, (cfg, p) -> [result of each seed]: res(run directory, cfg) of the
+    sweep's runs, and at_dp[cfg] (the default runs' results) at the decks' p = dp."""
+    sweep = {}
+    for (c, p, sd), d in sorted(sweep_dirs.items(), key=lambda kv: seeds.index(kv[0][2])):
+        sweep.setdefault((c, p), []).append(res(d, c))
+    return {**sweep, **{(c, dp): rs for c, rs in at_dp.items()}}
 
 
 def nail_measures(seeds, odirs, tag=""):
@@ -474,10 +537,10 @@ def figures(m, dirs, figdir):
     load-displacement curves."""
     seeds, t = m.seeds, m.tag
     if dirs["inward_large"]:
-        shutil.copy(dirs["inward_large"][seeds[0]] / "out" / f"rt45_inward_large{t}_cracks.png",
+        shutil.copy(next(iter(dirs["inward_large"].values())) / "out" / f"rt45_inward_large{t}_cracks.png",
                     figdir / figure_name("rt45_inward_large_cracks", t))
     if m.large:
-        shutil.copy(dirs["large"][seeds[0]] / "out" / f"rt45_large{t}_cracks.png",
+        shutil.copy(next(iter(dirs["large"].values())) / "out" / f"rt45_large{t}_cracks.png",
                     figdir / figure_name("rt45_large_cracks", t))
     plot_curves(m.results, seeds, figdir / figure_name("load_displacement", t))
     for c in CFGS:
@@ -494,10 +557,17 @@ def figure_name(stem, tag=""):
 
 def main(argv=None):
     a = parse_args(argv)
+    commit()          # the checkout's commit when the decks are copied, recorded by every run
     ex = scratch(a.work.resolve())
+    dirs = execute(plan_runs(a, ex), a.jobs)
+    spent = run_record.cost((d for by_group in dirs.values() for g in by_group.values() for d in g.values()), REPO)
+    if a.calibration_only:
+        for lat in dirs:
+            print_calibration(a.seeds, dirs[lat], lat)
+        print(f"validate.py: {run_record.cost_text(spent)}")
+        return
     figdir = a.out.parent / "validation"
     figdir.mkdir(exist_ok=True)
-    dirs = execute(plan_runs(a, ex), a.jobs)
     ms = [measure(a.seeds, dirs[lat], lat) for lat in dirs]
     for m in ms:
         figures(m, dirs[m.lattice], figdir)
@@ -506,21 +576,36 @@ def main(argv=None):
             print(f"validate.py: lattice {m.lattice}: the calibration rule picks p1 = "
                   + (f"{pick / 1e3:g} MPa" if pick else "none of the sweep")
                   + f" (seeds {', '.join(map(str, a.seeds))}); the decks use {m.p[0] / 1e3:g} MPa, set in {LATTICE_LMP}")
-    a.out.write_text("\n".join(report(ms)) + "\n")
+    a.out.write_text("\n".join(report(ms, spent)) + "\n")
+    print(f"validate.py: {run_record.cost_text(spent)}")
     print(f"validate.py: wrote {a.out} and {figdir}/")
+
+
+def print_calibration(seeds, dirs, lattice):
+    """--calibration-only: the sweep table of one lattice's runs and the rule's pick."""
+    def res(d, cfg):
+        return tension_result(d, cfg, tag=lattice_tag(lattice))
+    dp = deck_p(lattice)
+    sweep = sweep_results(seeds, dirs["sweep"], dp,
+                          {c: [res(dirs["tension"][(c, s)], c) for s in seeds] for c in ("rt", "tr")}, res)
+    pick = calibration_pick(sweep)
+    print("\n".join([f"validate.py: lattice {lattice}, p1 sweep:", *calibration_table(sweep, dp),
+                     *calibration_text(sweep, pick, len(seeds), lattice)]))
 
 
 # ---------------------------------------------------------------------------
 # the report, one function per section
 
-def report(ms):
-    """The markdown lines of doc/validation.md; ms: the Measured of each lattice (or one).
+def report(ms, spent=None):
+    """The markdown lines of doc/validation.md; ms: the Measured of each lattice (or one);
+    spent: run_record.cost of the runs (None: not stated).
     The paper lattice alone: its sections; else the lattices side by side, then the
     sections of each lattice under its own heading."""
     ms = [ms] if isinstance(ms, Measured) else list(ms)
+    intro = intro_section(ms[0].seeds, spent)
     if [m.lattice for m in ms] == ["paper"]:
-        return [*intro_section(ms[0].seeds), *lattice_sections(ms[0])]
-    L = [*intro_section(ms[0].seeds), *side_by_side_section(ms)]
+        return [*intro, *lattice_sections(ms[0])]
+    L = [*intro, *side_by_side_section(ms)]
     for m in ms:
         L += [f"## The {m.lattice} lattice (`-var lattice {m.lattice}`), section by section", "",
               *(f"#{line}" if line.startswith("#") else line for line in lattice_sections(m))]
@@ -536,31 +621,23 @@ def lattice_sections(m):
             *summary_section(m, means), *peak_section(means)]
 
 
-def intro_section(seeds):
+def intro_section(seeds, spent=None):
+    """The report's head: how it was made, what its runs cost (spent: run_record.cost) and
+    the protocol of the decks."""
     return ["# Validation against Wittel et al.", "",
             f"Generated by `examples/validate.py` (seeds {', '.join(map(str, seeds))}) at commit {commit()}; "
-            "do not edit by hand.",
-            "The tension runs are damped and quasi-static: between builds whose forces differ by",
-            "round-off (before and after the SIMD bond loop, fix gear's damp keyword and the reordered",
-            "bonds of the specimen tool, 14 Dec 2026)",
-            "none of their numbers below changed; the relaxed moduli moved in the fourth or fifth digit.",
-            "Since 15 Dec 2026 walls under axial compression do not rupture by bending (fix beam/break",
-            "`crush no`, the default; doc/paper_deviations.md): against the former criterion the",
-            "RT and TR peaks did not change (RT45: 0.189 -> 0.193 MPa), the crack counts and angles moved within the seed spread,",
-            "and the nail permeation grows its damage along T instead of crushing the contact zone.",
-            "Since then the peel load is the wall's axial pull along T (shear left out) and p1 = 4 MPa",
-            "(was 5 MPa with the full force): TR peeling now dominates, TR peaks fell (below).",
-            "Later on 15 Dec 2026 the loading became quasi-static as measured below: drag 10 instead of",
-            "50 pg/µs, pull 0.1 instead of 0.2 µm/µs (0.04 at the paper size), a smooth 30 µs velocity ramp",
-            "(doc/paper_deviations.md). p1 = 5 MPa since then: the calibration rule on the means of the",
-            "three seeds (below); the decks had 3.5 MPa, chosen on the first seed alone, for some hours. Column",
-            "'held/pulled': the ratio of the two loading points' loads on the rise to the peak. Under the",
-            "former protocol the pulled end carried about 15 % more than the held one in TR and RT45",
-            "(0.85 on the default RT45 specimen): the drag of the moving nodes, which raised their peaks.",
-            "Every number below comes from the runs of this script; the default decks and parameters",
-            "are those of `examples/common/tension.lmp` (Weibull m = 6, eps0 = 0.0055, p2 = 2,",
-            "p1 of the lattice in `examples/common/lattice.lmp`, peel area = mean wall cross-section,",
-            "default 2.4 x 1.2 mm specimens).", ""]
+            "do not edit by hand.", *([run_record.cost_text(spent)] if spent else []), "",
+            "Every number below comes from the runs of this script, with the decks' defaults",
+            "(`examples/common/tension.lmp`: Weibull m = 6, eps0 = 0.0055, p2 = 2, p1 of the lattice in",
+            "`examples/common/lattice.lmp`, peel area = mean wall cross-section, default 2.4 x 1.2 mm",
+            "specimens; walls under axial compression do not rupture by bending, fix beam/break `crush no`;",
+            "the peel load is the wall's axial pull along T). Loading (doc/paper_deviations.md): drag",
+            "10 pg/µs; TR and RT45 are pulled at 0.1 µm/µs (0.04 at the paper size) after a smooth 30 µs",
+            "velocity ramp; RT starts from the sequentially linear elastic pre-load of `in.rt_tension`",
+            "(isolated early breaks broken statically, up to es_breaks = 8, to criticality es_target = 0.95)",
+            "and is pulled on at 0.1 µm/µs (bench/README.md: its errors against 4x slower references).",
+            "Column 'held/pulled': the ratio of the two loading points' loads on the rise to the peak",
+            "(1 = quasi-static).", ""]
 
 
 def moduli_section(moduli_dir):
@@ -627,7 +704,8 @@ def tension_section(results, means, tag=""):
          "nearest the notch tip (the paper describes that crack; the main crack can be another one);",
          "its phases are measured the same way. Held/pulled end load: the ratio of the loads of the two",
          "loading points, mean over the samples at 30-90 % of the peak load before the peak",
-         "(1 = quasi-static; the difference is the drag and inertia of the moving nodes).", "",
+         "(1 = quasi-static; the difference is the drag and inertia of the moving nodes; n/a: no sample",
+         "there, as in RT, whose elastic pre-load starts at about 95 % of the peak load).", "",
          "| config | peak stress (MPa) | held/pulled end load, rise to the peak | disp. at peak (µm) | ruptures | peels | "
          "peel share | crack angle to load (°) | crack angle to rings (°) | tortuosity |",
          "|---|---|---|---|---|---|---|---|---|---|"]
@@ -682,7 +760,7 @@ def config_sections(m):
                   "The paper's specimen: 2.5 times the default in every length, so the crack from the notch",
                   "crosses about two rings before it reaches the far edge (one at the default size).", "",
                   f"![rt45 large cracks](validation/{figure_name('rt45_large_cracks', m.tag)})", "",
-                  "Per seed: " + "; ".join(seed_line(s, m.large[s]) for s in m.seeds) + ".", ""]
+                  "Per seed: " + "; ".join(seed_line(s, r) for s, r in m.large.items()) + ".", ""]
         if c == "rt45":
             L += rt45_study(m.inward, m.inward_large, {m.p[0]: m.results["rt45"], **m.p45}, m.p[0], m.tag)
     return L
@@ -756,7 +834,8 @@ def phases_text(ph):
 
 
 def seed_line(s, r):
-    return (f"seed {s}: peak {r['peak_MPa']:.3f} MPa (held/pulled end on the rise {r['balance']:.3f}), {r['n_rupture']} ruptures, "
+    bal = NA if np.isnan(r["balance"]) else f"{r['balance']:.3f}"
+    return (f"seed {s}: peak {r['peak_MPa']:.3f} MPa (held/pulled end on the rise {bal}), {r['n_rupture']} ruptures, "
             f"{r['n_peel']} peels, angle to load {r.get('angle_load_deg', np.nan):.0f}°, "
             f"to rings {r.get('angle_ring_deg', np.nan):.0f}°, tortuosity {r.get('tortuosity', np.nan):.2f}, "
             f"final/peak load {r['final_ratio']:.2f}, main-crack growth phases radial / along rings "
