@@ -53,7 +53,9 @@ COMMON = C.REPO / "examples" / "common"
 REFERENCES = {"default": {"constant": "const_v0.025_dt0.0008"},
               "large": {"elastic": "elastic_c0.7_v0.01_dt0.0008", "elastic_c0.9": "elastic_c0.9_v0.01_dt0.0008",
                         "elastic_n1M": "elastic_c0.7_v0.01_dt0.0008_n1M",
-                        "constant": "const_v0.01_dt0.0008"}}
+                        "constant": "const_v0.01_dt0.0008",
+                        # TR at the paper size: the deck's constant pull (0.04, 75 us ramp) at 1/4 rate
+                        "constant_ramp75": "const_v0.01_dt0.0008_ramp75"}}
 def elastic(es_target, vel):
     """The elastic start (es_drag yes, dt 0.0008) with its pre-load criticality and pull rate."""
     return dict(protocol="elastic", es_target=es_target, es_drag="yes", vel=vel, dt=0.0008)
@@ -112,9 +114,19 @@ VARIANTS = {
     "sla_c0.95_v0.1_dt0.0008": dict(elastic(es_target=0.95, vel=0.1), es_breaks=8),
     "sla_c0.9_v0.1_dt0.0008": dict(elastic(es_target=0.9, vel=0.1), es_breaks=8),
     "sla_c0.9_v0.05_dt0.0008": dict(elastic(es_target=0.9, vel=0.05), es_breaks=8),
+    # TR (and RT45) at the paper size: the deck's defaults there (tension.lmp, size large; the
+    # bench decks do not pass size, so they are set here) and the reference at 1/4 of its rate
+    "const_v0.04_dt0.0008_ramp75": dict(protocol="constant", vel=0.04, dt=0.0008, t_ramp=75.0, nsteps_max=600000),
+    "const_v0.01_dt0.0008_ramp75": dict(protocol="constant", vel=0.01, dt=0.0008, t_ramp=75.0, nsteps_max=2000000),
 }
 # the variant that is the decks' default at this size (marked in the plot)
-DECK_DEFAULT = {"default": "const_v0.1_dt0.0008", "large": "sla_c0.9_v0.02_dt0.0008"}
+DECK_DEFAULT = {"default": "sla_c0.95_v0.1_dt0.0008", "large": "sla_c0.9_v0.02_dt0.0008"}
+DECK_DEFAULT_TR = {"default": "const_v0.1_dt0.0008", "large": "const_v0.04_dt0.0008_ramp75"}
+
+
+def deck_default(preset, size):
+    """The variant that is the deck's default for this preset and size (TR keeps the constant pull)."""
+    return (DECK_DEFAULT_TR if preset == "tr" else DECK_DEFAULT)[size]
 QUICK = ["const_v0.1_dt0.0016", "adapt_f2_r13_v0.05_dt0.0016"]
 
 
@@ -404,7 +416,7 @@ def main(argv=None):
     if a.no_reference:
         return
     result = dict(reference=a.reference_variants, reference_vars=[VARIANTS[v] for v in a.reference_variants],
-                  reference_decks=a.reference_decks, reference_np=a.reference_np, deck_default=DECK_DEFAULT[a.size], size=a.size, seeds=a.seeds, np=a.np_, jobs=a.jobs,
+                  reference_decks=a.reference_decks, reference_np=a.reference_np, deck_default={p: deck_default(p, a.size) for p in a.presets}, size=a.size, seeds=a.seeds, np=a.np_, jobs=a.jobs,
                   variants={n: VARIANTS[n] for n in a.variants}, tests={},
                   note="wall_s: whole lmp process, `nice`, a.jobs runs at once on the shared machine")
     for p, by in runs.items():
@@ -414,7 +426,7 @@ def main(argv=None):
         res["reference"] = summarise(refs, refs)
         result["tests"][p] = dict(seed_spread=spread, variants=res)
         png = C.RESULTS / f"bench_fracture_{p}_{a.size}{a.tag}.png"
-        plot(f"{p.upper()} {a.size}", res, spread, png, DECK_DEFAULT[a.size])
+        plot(f"{p.upper()} {a.size}", res, spread, png, deck_default(p, a.size))
         C.log(f"{p}: seed spread {json.dumps({k: round(v, 4) for k, v in spread.items()})}; wrote {png.name}")
         for n, s in res.items():
             C.log(f"  {n:30s} wall {s['wall_s']:7.1f} s  steps {s['steps']:8.0f}  peak err max {100 * s['peak_err_max']:.2f} %"
