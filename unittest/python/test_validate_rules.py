@@ -382,3 +382,25 @@ def test_reuse_only_starts_no_run_and_keeps_the_finished_ones(tmp_path, monkeypa
     monkeypatch.setattr(validate, "run", lambda *args: pytest.fail("--reuse-only started a run"))
     dirs = validate.execute(validate.plan_runs(a, ex), 2)["paper"]
     assert dirs["large"] == {2: done} and dirs["tension"] == {} and dirs["inward_large"] == {}
+
+
+def test_report_head_names_the_runs_it_lacks(tmp_path, monkeypatch):
+    """--reuse-only with one finished run of six: the report's head counts the five others
+    by lattice and group; with every run present it says nothing."""
+    ex = tmp_path / "examples"
+    ex.mkdir()
+    a = validate.parse_args(["--seeds", "1", "2", "--reuse-only", "--skip-calibration", "--skip-moduli",
+                             "--skip-nail", "--lattice", "spruce"])
+    done = ex / validate.tension_run_name("rt45", 2, size="large", lattice="spruce")
+    (done / "out").mkdir(parents=True)
+    (done / "out" / "rt45_large_spruce_load_displacement.csv").write_text("")
+    (done / "out" / "cracks.final.dump").write_text("")
+    monkeypatch.setattr(validate, "run", lambda *args: pytest.fail("--reuse-only started a run"))
+    plan = validate.plan_runs(a, ex)
+    missing = validate.missing_runs(plan, validate.execute(plan, 2))
+    assert missing == {"spruce": {"large": 1, "inward_large": 2, "inward": 2, "tension": 6}}
+    text = validate.missing_text(missing)
+    assert "spruce: RT45 at the paper size (1 runs), RT45 at the paper size, rings turned (2 runs)" in text
+    assert validate.missing_text({}) == ""
+    assert text in validate.intro_section([1, 2], None, text)
+    assert not any("Not finished" in line for line in validate.intro_section([1, 2], None, ""))
