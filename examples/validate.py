@@ -11,7 +11,8 @@ table of runs: plan_runs):
   at the paper size (--size large);
 * rt45 with the rings turned (-var rings inward) for every seed, at both sizes; rt45 at two
   more values of p1 for every seed (the checks of its zig-zag);
-* the p1/p2 sweep on RT and TR (the calibration of p1);
+* the p1/p2 sweep on RT and TR (the calibration of p1, then of p2 at the decks' p1: p2 = 1.5
+  and 3 on every seed);
 * examples/moduli (periodic blocks, homogenised moduli);
 * examples/nail (growing indenter) for every seed, and once with crush yes;
 each of them for every lattice of --lattice (the decks' -var lattice; default paper only):
@@ -21,13 +22,14 @@ Then measures, per run: peak load and nominal peak stress, displacement at the p
 ruptures and peels, and the crack metrics of examples/common/crack_metrics.py (main
 crack direction relative to the load and to the rings, tortuosity, peeling share),
 and writes the markdown report with the paper's observations beside the numbers; RULES
-decides which of them are reproduced (and picks p1).
+decides which of them are reproduced (and picks p1, then p2 at that p1: calibration_pick,
+calibration_pick_p2).
 --reuse skips runs whose outputs are already in the work directory; each run records its
 command, commit and its own wall and CPU time (examples/run_record.py), and the report states
 their sums, so a report assembled from the runs of several sessions says what it cost.
 --reuse-only starts no run and reports the finished ones (runs still in flight left out).
---calibration-only runs RT and TR and the sweep alone and prints the rule's pick (a new
-lattice's p1 first: every other run depends on it).
+--calibration-only runs RT and TR and the sweep alone and prints the rule's picks (a new
+lattice's p1 first: every other run depends on it, the p2 points too).
 All runs with three seeds take well over an hour on 2 cores (the six paper-size runs
 12-17 min each, two at a time).
 """
@@ -73,9 +75,14 @@ PAPER = {
 # choice run for every seed (CAL_ALL_SEEDS), the others for the first seed.
 SWEEP = [(10.0e3, 2.0), (5.0e3, 2.0), (4.5e3, 2.0), (4.0e3, 2.0), (3.5e3, 2.0), (3.0e3, 2.0), (3.5e3, 3.0)]
 CAL_ALL_SEEDS = [(5.0e3, 2.0), (4.5e3, 2.0), (4.0e3, 2.0), (3.5e3, 2.0), (3.0e3, 2.0)]
-DECK_P2 = 2.0               # the decks' p2 (examples/common/tension.lmp)
+# The p2 sweep: these p2 at each lattice's decks' p1, on every seed (p2_points; the centre,
+# the decks' p2, is the default runs)
+P2_SWEEP = (1.5, 3.0)
 LATTICES = ("paper", "spruce")  # the decks' -var lattice (examples/common/lattice.lmp)
 LATTICE_LMP = EX / "common" / "lattice.lmp"
+TENSION_LMP = EX / "common" / "tension.lmp"
+# the decks' p2, the same for every lattice (its index line in examples/common/tension.lmp)
+DECK_P2 = float(re.search(r"^variable p2 index (\S+)", TENSION_LMP.read_text(), re.M)[1])
 # RT45 against p1 (p2 = 2), every seed, default size: where its crack path changes
 RT45_P1 = [3.5e3, 7.0e3]
 
@@ -138,7 +145,7 @@ class Rule:
         return f"> {self.lo:g}" if self.lo > -math.inf else f"< {hi}"
 
 
-# The rules of the summary table and of the p1 calibration (CALIBRATION_RULES).
+# The rules of the summary table and of the p1 and p2 calibration (CALIBRATION_RULES).
 RULES = [
     Rule("rt_along_rings", "rt", "angle_ring_deg", "RT: crack parallel to the rings", hi=15.0),
     Rule("rt_ruptures", "rt", "peel_share", "RT: wall rupture dominates", hi=0.3),
@@ -153,7 +160,8 @@ RULES = [
          stat="min", missing=0),
 ]
 RULE = {r.name: r for r in RULES}
-# p1 of the decks: the largest p1 at which all of these hold on the seed means
+# the calibration: the largest p1 (at the decks' p2), then the largest p2 at that p1, at which
+# all of these hold on the seed means (calibration_pick, calibration_pick_p2)
 CALIBRATION_RULES = ("tr_peels", "rt_ruptures", "rt_along_rings")
 
 
@@ -254,14 +262,30 @@ def seed_mean(rs, k):
     return np.nanmean([r.get(k, np.nan) for r in rs])
 
 
+def p2_points(p1):
+    """The p2 points of the sweep at p1 (every seed): (p1, p2) for each P2_SWEEP value."""
+    return [(p1, p2) for p2 in P2_SWEEP]
+
+
+def sweep_points(dp=None):
+    """Every (p1, p2) of a lattice's sweep table, dp = its decks' (p1, p2) (deck_p; default
+    the paper lattice's): SWEEP, then the p2 points at the decks' p1."""
+    dp = dp or deck_p()
+    return list(dict.fromkeys([*SWEEP, *p2_points(dp[0])]))
+
+
 def calibration_table(res, dp=None):
     """Markdown rows of the p1/p2 sweep; res[(cfg, p)] = [tension_result of each seed run];
-    dp: the decks' (p1, p2) (deck_p; default the paper lattice's)."""
+    dp: the decks' (p1, p2) (deck_p; default the paper lattice's). A point without runs
+    (--reuse-only before they finished): 'not run'."""
     dp = dp or deck_p()
     rows = ["| p1 (MPa) | p2 | seeds | RT peel share | RT crack angle to rings (°) | TR peel share | "
             "TR main-crack peel share | TR crack angle to load (°) | TR tortuosity |",
             "|---|---|---|---|---|---|---|---|---|"]
-    for p in SWEEP:
+    for p in sweep_points(dp):
+        if ("rt", p) not in res or ("tr", p) not in res:
+            rows.append(f"| {p[0] / 1e3:g} | {p[1]:g} | 0 |" + " not run |" * 6)
+            continue
         rt, tr = res[("rt", p)], res[("tr", p)]
         col = lambda rs, k, f: fmt([r.get(k, np.nan) for r in rs], f).split(" (")[0]
         cells = [f"{p[0] / 1e3:g}", f"{p[1]:g}", str(len(rt)), col(rt, "peel_share", "{:.2f}"),
@@ -274,12 +298,39 @@ def calibration_table(res, dp=None):
     return rows
 
 
+def rules_hold(res, p):
+    """Whether all CALIBRATION_RULES hold on the seed means of the sweep's runs at p."""
+    return all(RULE[n].holds({"rt": res[("rt", p)], "tr": res[("tr", p)]}) for n in CALIBRATION_RULES)
+
+
 def calibration_pick(res):
-    """The calibration rule on the seed means: the largest p1 (p2 = 2, every seed run) at which
-    all CALIBRATION_RULES hold (TR peels more than it ruptures while RT stays rupture-dominated
-    with its crack along the rings). None if no p1 qualifies."""
-    ok = [p[0] for p in CAL_ALL_SEEDS
-          if all(RULE[n].holds({"rt": res[("rt", p)], "tr": res[("tr", p)]}) for n in CALIBRATION_RULES)]
+    """The calibration rule, step 1 of 2, on the seed means: the largest p1 (at the decks'
+    p2 = 2, every seed run) at which all CALIBRATION_RULES hold (TR peels more than it
+    ruptures while RT stays rupture-dominated with its crack along the rings): the strongest
+    interface that still gives the observed mechanisms. None if no p1 qualifies.
+    Step 2, at this p1: calibration_pick_p2."""
+    ok = [p[0] for p in CAL_ALL_SEEDS if ("rt", p) in res and ("tr", p) in res and rules_hold(res, p)]
+    return max(ok) if ok else None
+
+
+def p2_swept(res, p1):
+    """The p2 values of the sweep at p1 run on every seed (as many seed results on RT and TR
+    as at the decks' p2), ascending; the decks' p2 included."""
+    n = len(res.get(("tr", (p1, DECK_P2)), []))
+    p2s = {p[1] for _, p in res if p[0] == p1 and p[1] in (DECK_P2, *P2_SWEEP)}
+    return sorted(p2 for p2 in p2s if n and all(len(res.get((c, (p1, p2)), [])) == n for c in ("rt", "tr")))
+
+
+def calibration_pick_p2(res, p1):
+    """The calibration rule, step 2 of 2, on the seed means: at the p1 of step 1
+    (calibration_pick), the largest p2 of the sweep (p2_swept) at which all
+    CALIBRATION_RULES still hold: the strongest walls in bending that still give the observed
+    mechanisms, as p1 is the strongest interface. None if p1 is None, if the sweep has no
+    p2 other than the decks' at p1 (the p2 points not run there), or none qualifies."""
+    swept = p2_swept(res, p1) if p1 is not None else []
+    if not set(swept) - {DECK_P2}:
+        return None
+    ok = [p2 for p2 in swept if rules_hold(res, (p1, p2))]
     return max(ok) if ok else None
 
 
@@ -310,6 +361,57 @@ def calibration_text(res, pick, nseeds, lattice="paper"):
                 f"RT crack {m('rt', p1, 'angle_ring_deg'):.0f}° to the rings" for p1 in vals) + ".",
             *bound, *([] if pick is None else ["Moving the decks to the rule's value (its p1 line in "
                                                "`examples/common/lattice.lmp`) changes every run below; it is not done yet."]), ""]
+
+
+def failed_rules(res, p):
+    """The CALIBRATION_RULES that fail at p, with their seed means, e.g. 'RT: wall rupture
+    dominates (peel_share 0.45, needs < 0.3)'."""
+    by_cfg = {"rt": res[("rt", p)], "tr": res[("tr", p)]}
+    return "; ".join(f"{r.says} ({r.measure} {r.value(by_cfg[r.runs]):.2f}, needs {r.bound()})"
+                     for r in (RULE[n] for n in CALIBRATION_RULES) if not r.holds(by_cfg))
+
+
+def p2_verdict(res, p1):
+    """(the rule's p2 as a table cell, its bound): the p2 pick (calibration_pick_p2), with
+    'above the sweep' or the interval it lies in, or why there is none."""
+    swept = p2_swept(res, p1) if p1 is not None else []
+    pick = calibration_pick_p2(res, p1)
+    if p1 is None:
+        return "none (no p1)", ""
+    if not set(swept) - {DECK_P2}:
+        return "not run", ""
+    if pick is None:
+        return "none of the sweep", ""
+    above = [p2 for p2 in swept if p2 > pick]
+    return f"{pick:g}", (f"between {pick:g} and {above[0]:g}" if above else f"{pick:g} or above")
+
+
+def calibration_p2_text(res, p1, nseeds, dp):
+    """What the p2 points of the sweep say at the rule's p1 (step 2 of the rule; dp: the
+    decks' (p1, p2) of the lattice); the text follows the numbers."""
+    if p1 is None:
+        return ["No p1 meets the rule, so p2 is not calibrated either.", ""]
+    swept, pick = p2_swept(res, p1), calibration_pick_p2(res, p1)
+    unrun = [p2 for p2 in P2_SWEEP if p2 not in swept]
+    if not set(swept) - {DECK_P2}:
+        why = (f"they run at the decks' p1 ({dp[0] / 1e3:g} MPa), so the decks' p1 moves to the rule's first"
+               if p1 != dp[0] else "not run on every seed (runs not finished are named in the head)")
+        return [f"Then p2 at p1 = {p1 / 1e3:g} MPa: not calibrated; the p2 points "
+                f"(p2 = {', '.join(f'{v:g}' for v in P2_SWEEP)}): {why}.", ""]
+    L = [f"Then p2 at p1 = {p1 / 1e3:g} MPa (p2 = {', '.join(f'{v:g}' for v in swept)} on the {nseeds} seeds"
+         + (f"; p2 = {', '.join(f'{v:g}' for v in unrun)} not run on every seed, left out" if unrun else "") + "): "]
+    if pick is None:
+        return [L[0] + "no p2 of the sweep meets the rule.", ""]
+    cell, bound = p2_verdict(res, p1)
+    above = [p2 for p2 in swept if p2 > pick]
+    L[0] += (f"the rule picks p2 = {pick:g}" + (", the decks' value." if pick == dp[1] else "."))
+    L.append(f"The next p2 of the sweep, {above[0]:g}, fails the rule ({failed_rules(res, (p1, above[0]))}), so the "
+             f"rule's own p2 lies {bound}." if above else
+             f"It is the largest p2 of the sweep, so the rule's own p2 is {bound} (larger p2 not run).")
+    if pick != dp[1]:
+        L.append(f"**The rule's p2 = {pick:g} is not the decks' p2 = {dp[1]:g}** (`examples/common/tension.lmp`, "
+                 "the same for every lattice); moving the decks to it changes every run below; it is not done.")
+    return L + [""]
 
 
 def notch_tip(meta):
@@ -394,12 +496,13 @@ def parse_args(argv=None):
                          "RT45 seed not finished is left out; the default-size runs must all be there)")
     ap.add_argument("--skip-moduli", action="store_true")
     ap.add_argument("--skip-nail", action="store_true")
-    ap.add_argument("--skip-calibration", action="store_true", help="leave out the p1/p2 sweep and the RT45 p1 runs (34 runs with 3 seeds)")
+    ap.add_argument("--skip-calibration", action="store_true",
+                    help="leave out the p1/p2 sweep and the RT45 p1 runs (46 runs with 3 seeds)")
     ap.add_argument("--skip-large", action="store_true",
                     help="leave out RT45 at the paper size (6 x 3 mm, one run per seed, ~12 min each on one core)")
     ap.add_argument("--calibration-only", action="store_true",
-                    help="run only what the p1 calibration needs (RT and TR at the decks' p1 and the sweep), "
-                         "print the sweep table and the rule's pick per lattice; no report")
+                    help="run only what the p1 and p2 calibration needs (RT and TR at the decks' p1 and p2 "
+                         "and the sweep), print the sweep table and the rule's picks per lattice; no report")
     ap.add_argument("--out", type=Path, default=REPO / "doc" / "validation.md")
     a = ap.parse_args(argv)
     if a.calibration_only and a.skip_calibration:
@@ -412,7 +515,7 @@ def parse_args(argv=None):
 ONLY = "only"     # --reuse-only: the jobs return the finished runs, start none
 
 # groups of runs (the keys of execute's result)
-GROUPS = ("large", "inward_large", "inward", "rt45_p1", "tension", "other", "sweep")
+GROUPS = ("large", "inward_large", "inward", "rt45_p1", "tension", "other", "sweep", "sweep_p2")
 
 
 def plan_runs(a, ex):
@@ -449,9 +552,12 @@ def lattice_runs(a, ex, lattice):
 
 
 def sweep_runs(a, tension, dp):
-    """The p1/p2 sweep's runs on RT and TR (the decks' p = dp is the default runs')."""
-    return [("sweep", (c, p, sd), *tension(c, sd, p)) for p in SWEEP for c in ("rt", "tr")
-            for sd in (a.seeds if p in CAL_ALL_SEEDS else a.seeds[:1]) if p != dp]
+    """The p1/p2 sweep's runs on RT and TR (the decks' p = dp is the default runs'): SWEEP
+    (group sweep), and the p2 points at the decks' p1 on every seed (group sweep_p2)."""
+    p2s = p2_points(dp[0])
+    return ([("sweep", (c, p, sd), *tension(c, sd, p)) for p in SWEEP if p != dp and p not in p2s
+             for c in ("rt", "tr") for sd in (a.seeds if p in CAL_ALL_SEEDS else a.seeds[:1])]
+            + [("sweep_p2", (c, p, sd), *tension(c, sd, p)) for p in p2s for c in ("rt", "tr") for sd in a.seeds])
 
 
 def execute(plan, jobs):
@@ -503,8 +609,9 @@ def measure(seeds, dirs, lattice="paper"):
                  p45={p1: {s: res(dirs["rt45_p1"][(p1, s)], "rt45") for s in seeds} for p1 in RT45_P1}
                  if dirs["rt45_p1"] else {},
                  sweep=None, moduli=dirs["other"].get("moduli"), nail=None, lattice=lattice)
-    if dirs["sweep"]:
-        m.sweep = sweep_results(seeds, dirs["sweep"], m.p, {c: list(results[c].values()) for c in ("rt", "tr")}, res)
+    if dirs["sweep"] or dirs["sweep_p2"]:
+        m.sweep = sweep_results(seeds, {**dirs["sweep"], **dirs["sweep_p2"]}, m.p,
+                                {c: list(results[c].values()) for c in ("rt", "tr")}, res)
     if "nail" in dirs["other"]:
         m.nail = nail_measures(seeds, dirs["other"], lattice_tag(lattice))
     return m
@@ -566,6 +673,8 @@ def main(argv=None):
     if a.calibration_only:
         for lat in dirs:
             print_calibration(a.seeds, dirs[lat], lat)
+        if missing:
+            print("validate.py: " + missing_text(missing))
         print(f"validate.py: {run_record.cost_text(spent)}")
         return
     figdir = a.out.parent / "validation"
@@ -574,19 +683,29 @@ def main(argv=None):
     for m in ms:
         figures(m, dirs[m.lattice], figdir)
         if m.sweep:
-            pick = calibration_pick(m.sweep)
-            print(f"validate.py: lattice {m.lattice}: the calibration rule picks p1 = "
-                  + (f"{pick / 1e3:g} MPa" if pick else "none of the sweep")
-                  + f" (seeds {', '.join(map(str, a.seeds))}); the decks use {m.p[0] / 1e3:g} MPa, set in {LATTICE_LMP}")
+            print(pick_line(m.sweep, a.seeds, m.lattice))
     a.out.write_text("\n".join(report(ms, spent, missing)) + "\n")
     print(f"validate.py: {run_record.cost_text(spent)}")
     print(f"validate.py: wrote {a.out} and {figdir}/")
 
 
+def pick_line(sweep, seeds, lattice):
+    """validate.py's line on the rule's p1 and p2 of a lattice against the decks'."""
+    dp, pick = deck_p(lattice), calibration_pick(sweep)
+    p2, bound = p2_verdict(sweep, pick)
+    differs = pick is not None and calibration_pick_p2(sweep, pick) not in (None, dp[1])
+    return (f"validate.py: lattice {lattice}: the calibration rule picks p1 = "
+            + (f"{pick / 1e3:g} MPa" if pick else "none of the sweep") + f", p2 = {p2}" + (f" ({bound})" if bound else "")
+            + f" (seeds {', '.join(map(str, seeds))}); the decks use p1 = {dp[0] / 1e3:g} MPa, set in {LATTICE_LMP}, "
+            f"p2 = {dp[1]:g}, set in {TENSION_LMP}"
+            + ("; the rule's p2 is not the decks' (the decks are left as they are)" if differs else ""))
+
+
 # what the report calls the groups of runs (missing_text)
 GROUP_NAMES = {"large": "RT45 at the paper size", "inward_large": "RT45 at the paper size, rings turned",
                "inward": "RT45, rings turned", "rt45_p1": "RT45 at other p1", "tension": "RT, TR, RT45",
-               "other": "moduli and nail", "sweep": "the p1 sweep"}
+               "other": "moduli and nail", "sweep": "the p1 sweep",
+               "sweep_p2": "the p2 sweep at the decks' p1"}
 
 
 def missing_runs(plan, dirs):
@@ -615,11 +734,12 @@ def print_calibration(seeds, dirs, lattice):
     def res(d, cfg):
         return tension_result(d, cfg, tag=lattice_tag(lattice))
     dp = deck_p(lattice)
-    sweep = sweep_results(seeds, dirs["sweep"], dp,
+    sweep = sweep_results(seeds, {**dirs["sweep"], **dirs["sweep_p2"]}, dp,
                           {c: [res(dirs["tension"][(c, s)], c) for s in seeds] for c in ("rt", "tr")}, res)
     pick = calibration_pick(sweep)
-    print("\n".join([f"validate.py: lattice {lattice}, p1 sweep:", *calibration_table(sweep, dp),
-                     *calibration_text(sweep, pick, len(seeds), lattice)]))
+    print("\n".join([f"validate.py: lattice {lattice}, p1/p2 sweep:", *calibration_table(sweep, dp),
+                     *calibration_text(sweep, pick, len(seeds), lattice),
+                     *calibration_p2_text(sweep, pick, len(seeds), dp), pick_line(sweep, seeds, lattice)]))
 
 
 # ---------------------------------------------------------------------------
@@ -687,27 +807,34 @@ def moduli_section(moduli_dir):
 
 
 def calibration_section(sweep, nseeds, lattice="paper"):
-    """The p1 calibration: the rule, the sweep table and what it says; sweep = Measured.sweep
-    of the lattice's runs."""
+    """The p1 and p2 calibration: the rule, the sweep table and what it says; sweep =
+    Measured.sweep of the lattice's runs."""
     tr_peels, rt_ruptures, rt_rings = (RULE[n] for n in CALIBRATION_RULES)
-    L = ["## Calibration of the debonding stress p1", "",
+    L = ["## Calibration of the debonding stress p1 and of p2", "",
          "All ruptures in all three configurations are bending failures (at failure the tension",
          "term (eps/eps_d)^2 is ~1e-3 of the criterion, phi/eps_d = p2), so p2 shifts rupture against",
          "peeling in every configuration alike; p1 is the lever. Lowering p1 raises peeling in TR",
          "(the h walls along T are pulled along the ring tangent) and in RT, whose crack then leaves",
-         "the ring direction (table). The rule: the largest p1 of the sweep at which TR peels more",
+         "the ring direction (table). The rule, in two steps, the same for every lattice: first p1,",
+         f"at the decks' p2 = {DECK_P2:g}: the largest p1 of the sweep at which TR peels more",
          f"than it ruptures (peel share {tr_peels.bound()}) while RT stays rupture-dominated ({rt_ruptures.bound()}) "
          "with its crack",
-         f"along the rings ({rt_rings.bound()}°), on the means over the seeds. The peel load is the wall's axial pull",
+         f"along the rings ({rt_rings.bound()}°), on the means over the seeds.",
+         "Then p2 at that p1: the largest p2 of the sweep (p2 = "
+         + ", ".join(f"{v:g}" for v in sorted({DECK_P2, *P2_SWEEP})) + ", every seed) at which the same three",
+         "rules still hold on the seed means: the strongest walls in bending that still give the observed",
+         "mechanisms, as p1 is the strongest interface that does. The peel load is the wall's axial pull",
          "along T (N |e.t|): with the wall's full force (shear included; until 15 Dec 2026) the bent",
          "radial walls near an RT crack tip peeled as well, and no p1 gave a TR peel share above",
          "0.41 with the RT crack along the rings (then p1 = 5 MPa; doc/paper_deviations.md).",
          "Raising p2 (bending strength) moves RT towards peeling too.", ""]
     if sweep is None:
         return L + ["(Sweep left out: --skip-calibration.)", ""]
+    pick = calibration_pick(sweep)
     return L + ["Sweep on RT and TR (runs of this script; mean ± standard deviation over the seeds run;",
-                "bold: the decks' defaults):", "", *calibration_table(sweep, deck_p(lattice)), "",
-                *calibration_text(sweep, calibration_pick(sweep), nseeds, lattice)]
+                "bold: the decks' defaults; the p2 points at the decks' p1 on every seed):", "",
+                *calibration_table(sweep, deck_p(lattice)), "", *calibration_text(sweep, pick, nseeds, lattice),
+                *calibration_p2_text(sweep, pick, nseeds, deck_p(lattice))]
 
 
 # columns of the notched tension table: measure -> format
@@ -1074,16 +1201,26 @@ def zigzag_seed_table(ms):
 
 
 def calibration_side_by_side(ms):
-    """The p1 of each lattice: the decks' value and the calibration rule's pick."""
-    L = ["### The debonding stress p1 per lattice", "",
-         "The same rule for every lattice (calibration_pick: the largest p1 of the sweep at which "
-         + ", ".join(RULE[n].says for n in CALIBRATION_RULES) + f"), on the means of the seeds run; "
-         f"the decks' value is set in `examples/common/lattice.lmp`.", "",
-         "| lattice | decks' p1 (MPa) | the rule's p1 (MPa) |", "|---|---|---|"]
+    """The p1 and p2 of each lattice: the decks' values and the calibration rule's picks."""
+    L = ["### The debonding stress p1 and the ratio p2 per lattice", "",
+         "The same rule for every lattice, on the means of the seeds run: first p1 (calibration_pick: the largest "
+         f"p1 of the sweep at the decks' p2 = {DECK_P2:g} at which "
+         + ", ".join(RULE[n].says for n in CALIBRATION_RULES) + "), then p2 at that p1 (calibration_pick_p2: "
+         "the largest p2 of the sweep at which the same rules still hold). The decks' p1 is set in "
+         "`examples/common/lattice.lmp`, their p2 in `examples/common/tension.lmp`.", "",
+         "| lattice | decks' p1 (MPa) | the rule's p1 (MPa) | decks' p2 | the rule's p2 | the rule's own p2 lies |",
+         "|---|---|---|---|---|---|"]
+    differ = []
     for m in ms:
         pick = calibration_pick(m.sweep) if m.sweep else None
         said = ("sweep not run" if not m.sweep else "none of the sweep" if pick is None else f"{pick / 1e3:g}")
-        L.append(f"| {m.lattice} | {m.p[0] / 1e3:g} | {said} |")
+        p2, bound = p2_verdict(m.sweep, pick) if m.sweep else ("sweep not run", "")
+        L.append(f"| {m.lattice} | {m.p[0] / 1e3:g} | {said} | {m.p[1]:g} | {p2} | {bound} |")
+        if m.sweep and calibration_pick_p2(m.sweep, pick) not in (None, m.p[1]):
+            differ.append(f"{m.lattice} ({p2})")
+    if differ:
+        L += ["", f"**The rule's p2 is not the decks' p2 = {DECK_P2:g} for: {', '.join(differ)}.** "
+              "The decks are not changed; every run of this report uses their p2."]
     return L + [""]
 
 

@@ -177,9 +177,12 @@ def test_report_puts_each_lattices_numbers_in_its_own_columns(two):
                                                                       "deflection along the rings no"))
         for spec in ("default size", "rings turned") for s in ("1", "2")]
     assert seq[0][3:6] == ["0.80 / 0.10", "0.20 / 0.70", "0.90 / 0.00"]
-    p1 = _table(lines, "### The debonding stress p1 per lattice")
+    p1 = _table(lines, "### The debonding stress p1 and the ratio p2 per lattice")
     deck = {lat: f"{validate.deck_p(lat)[0] / 1e3:g}" for lat in ("paper", "spruce")}
-    assert p1 == [["paper", deck["paper"], "4.5"], ["spruce", deck["spruce"], "3.5"]]
+    # the rule's p1 is not the decks' p1, at which the p2 points run: paper has no p2 point at
+    # its pick; spruce's pick 3.5 MPa has SWEEP's (3.5, 3), here on both seeds, where the rules hold
+    assert p1 == [["paper", deck["paper"], "4.5", "2", "not run", ""],
+                  ["spruce", deck["spruce"], "3.5", "2", "3", "3 or above"]]
     text = "\n".join(lines)
     # paper: the 7 table rules without the nail, and the sequence; spruce fails three of them
     assert "- paper: 7 of 7 (" in text and "- spruce: 4 of 7 (" in text

@@ -220,13 +220,14 @@ def test_plan_runs_table():
     groups = [g for _, g, *_ in full]
     assert groups[:6] == ["large"] * 3 + ["inward_large"] * 3           # the long runs first
     count = {g: groups.count(g) for g in validate.GROUPS}
-    assert count == dict(large=3, inward_large=3, inward=3, rt45_p1=6, tension=9, other=5, sweep=28)
+    assert count == dict(large=3, inward_large=3, inward=3, rt45_p1=6, tension=9, other=5, sweep=28,
+                     sweep_p2=12)
     assert len({(g, k) for _, g, k, *_ in full}) == len(full)
     # every run has its own arguments, so its own directory
     assert len({args[1:] for *_, args in full}) == len(full)
     short = validate.plan_runs(validate.parse_args(["--seeds", "1", "2", "3", "--skip-calibration", "--skip-large",
                                                     "--skip-moduli", "--skip-nail"]), ex)
-    assert len(full) - len(short) == 34 + 6 + 5                          # --skip-calibration's help: 34 runs
+    assert len(full) - len(short) == 46 + 6 + 5                          # --skip-calibration's help: 46 runs
     assert {g for _, g, *_ in short} == {"inward", "tension"}
 
 
@@ -363,9 +364,9 @@ def test_calibration_only_plans_rt_tr_and_the_sweep():
     a = validate.parse_args(["--seeds", "1", "2", "3", "--calibration-only", "--lattice", "paper", "spruce"])
     plan = validate.plan_runs(a, ex)
     full = validate.plan_runs(validate.parse_args(["--seeds", "1", "2", "3", "--lattice", "paper", "spruce"]), ex)
-    want = [r for r in full if r[1] == "sweep" or (r[1] == "tension" and r[2][0] in ("rt", "tr"))]
+    want = [r for r in full if r[1] in ("sweep", "sweep_p2") or (r[1] == "tension" and r[2][0] in ("rt", "tr"))]
     assert sorted((lat, g, k) for lat, g, k, *_ in plan) == sorted((lat, g, k) for lat, g, k, *_ in want)
-    assert len(plan) == 2 * (6 + 28)
+    assert len(plan) == 2 * (6 + 28 + 12)
     with pytest.raises(SystemExit):
         validate.parse_args(["--calibration-only", "--skip-calibration"])
 
