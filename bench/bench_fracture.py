@@ -55,7 +55,10 @@ REFERENCES = {"default": {"constant": "const_v0.025_dt0.0008"},
                         "elastic_n1M": "elastic_c0.7_v0.01_dt0.0008_n1M",
                         "constant": "const_v0.01_dt0.0008",
                         # TR at the paper size: the deck's constant pull (0.04, 75 us ramp) at 1/4 rate
-                        "constant_ramp75": "const_v0.01_dt0.0008_ramp75"}}
+                        "constant_ramp75": "const_v0.01_dt0.0008_ramp75",
+                        # RT's default (sla c0.9 then 0.02) at 1/4 of its pull rate: the same static
+                        # pre-load, the damage phase at 0.005
+                        "sla_quarter": "sla_c0.9_v0.005_dt0.0008"}}
 def elastic(es_target, vel):
     """The elastic start (es_drag yes, dt 0.0008) with its pre-load criticality and pull rate."""
     return dict(protocol="elastic", es_target=es_target, es_drag="yes", vel=vel, dt=0.0008)
@@ -114,6 +117,7 @@ VARIANTS = {
     "sla_c0.95_v0.1_dt0.0008": dict(elastic(es_target=0.95, vel=0.1), es_breaks=8),
     "sla_c0.9_v0.1_dt0.0008": dict(elastic(es_target=0.9, vel=0.1), es_breaks=8),
     "sla_c0.9_v0.05_dt0.0008": dict(elastic(es_target=0.9, vel=0.05), es_breaks=8),
+    "sla_c0.9_v0.005_dt0.0008": dict(elastic(es_target=0.9, vel=0.005), es_breaks=8, nsteps_max=2000000),
     # TR (and RT45) at the paper size: the deck's defaults there (tension.lmp, size large; the
     # bench decks do not pass size, so they are set here) and the reference at 1/4 of its rate
     "const_v0.04_dt0.0008_ramp75": dict(protocol="constant", vel=0.04, dt=0.0008, t_ramp=75.0, nsteps_max=600000),
