@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from .lattice import WALL_H, WALL_L, hex_thickness, hex_relative_density, hex_rho_rel_valid_max
+from .lattice import WALL_H, WALL_L, hex_rho_rel_valid_max
 
 
 @dataclass(frozen=True)
@@ -139,22 +139,20 @@ class GradedLattice:
         order = np.lexsort((walls[:, 1], walls[:, 0]))
         return pos, walls[order], kinds[order], cols[order]
 
-    # ---- per-wall geometry and thickness ------------------------------------
+    # ---- per-wall geometry ---------------------------------------------------
     def wall_length(self, K, kind):
         return np.where(kind == WALL_H, self.h, np.hypot(self.gap(K), self.s))
 
-    def wall_thickness(self, K, kind, rho_rel):
-        """Exact inversion of the local cell's relative density (lattice.hex_thickness)."""
-        return hex_thickness(*self.cell_geometry(self.wall_local_run(K, kind)), rho_rel)
-
-    def wall_rho_rel(self, K, kind, t):
-        return hex_relative_density(*self.cell_geometry(self.wall_local_run(K, kind)), t)
+    def local_cells(self):
+        """(h, l, theta) of the local regular cells of every column K: that of its h wall
+        (wall_local_run) and that of the inclined walls of gap K."""
+        K = np.arange(self.N)
+        return self.cell_geometry(self.wall_local_run(K, WALL_H)), self.cell_geometry(self.gap(K))
 
     def rho_rel_valid_max(self):
         """Densest local cell of every column (h-wall and inclined-wall cells)."""
-        K = np.arange(self.N)
-        return np.minimum(hex_rho_rel_valid_max(*self.cell_geometry(self.wall_local_run(K, WALL_H))),
-                          hex_rho_rel_valid_max(*self.cell_geometry(self.gap(K))))
+        cell_h, cell_l = self.local_cells()
+        return np.minimum(hex_rho_rel_valid_max(*cell_h), hex_rho_rel_valid_max(*cell_l))
 
     def cell_vertices(self, K):
         """Centre-line hexagons (counter-clockwise, (n, 6, 2)) of the cells with tips on
@@ -180,35 +178,6 @@ class GradedLattice:
                                         float(np.degrees(np.arctan2(self.s, D)).max())])
 
 
-def cell_densities(g, ring, rho_c, thickness_of=None):
-    """Exact relative density (offset_polygon_fraction) of the cell on every column of
-    the ring, with the walls' own thicknesses (wall_thickness at the eq. 5 density of
-    the wall midpoints, or ``thickness_of(K, kind, x_mid)``), its area, and eq. 5 at
-    its centre. Returns (rho_rel_cell, area, rho_rel_eq5_centre)."""
-    from .lattice import offset_polygon_fraction
-    K = np.arange(g.N)
-
-    def t(Kc, kind):
-        if kind == WALL_H:
-            xm = g.column_x(Kc)
-        else:
-            xm = 0.5 * (g.column_x(Kc) + g.column_x(Kc + 1))
-        xr = np.mod(xm / g.W, 1.0)
-        xr[(xr < 1e-9) | (xr > 1 - 1e-9)] = 0.0
-        if thickness_of is not None:
-            return thickness_of(Kc, kind, xr)
-        return g.wall_thickness(Kc, np.full(len(Kc), kind), ring.density(xr) / rho_c)
-    th_m, th_p = t(K - 1, WALL_H), t(K + 1, WALL_H)
-    tl_m, tl_p = t(K - 1, WALL_L), t(K, WALL_L)
-    # edges: tip->right-low (gap K), right h wall, right-up->top tip (gap K), top->left (gap K-1), left h, left-low->tip
-    d = 0.5 * np.stack([tl_p, th_p, tl_p, tl_m, th_m, tl_m], axis=1)
-    V = g.cell_vertices(K)
-    frac = offset_polygon_fraction(V, d)
-    area = (g.column_x(K + 1) - g.column_x(K - 1)) * g.P
-    xc = np.mod(0.5 * (g.column_x(K - 1) + g.column_x(K + 1)) / g.W, 1.0)
-    return frac, area, ring.density(xc) / rho_c
-
-
 def graded_lattice_of(p):
     """The GradedLattice of resolved Params p (ring width: p.ring_width_mm) and the scale."""
     from .lattice import HexLattice
@@ -229,14 +198,15 @@ def validate_graded(p):
         raise SpecimenError("the graded cell shape follows the rings: it needs ring tilt 0")
     if max(p.radial_size_um) >= 0.5 * p.ring_width_mm * 1e3:
         raise SpecimenError(f"radial cell size {max(p.radial_size_um):g} um is not smaller than half a ring")
+    from .graded_walls import solve_ring_walls
     g, _ = graded_lattice_of(p)
     ring = RingFunction(p.rho_min, p.ring_a, p.ring_b, p.ring_c)
-    K = np.arange(g.N)
     xs = np.linspace(0.0, 1.0, 2001)
     Kx = np.searchsorted(g.X, xs * g.W, side="right") - 1
     rmax = np.minimum(g.rho_rel_valid_max()[Kx], g.rho_rel_valid_max()[(Kx + 1) % g.N]) * p.rho_c
     bad = ring.density(xs) >= rmax
-    if bad.any() or len(K) < 4:
+    if bad.any():
         i = int(np.argmax(bad))
         raise SpecimenError(f"ring function reaches {float(ring.density(xs[i])):.4g} kg/m^3 at x = {xs[i]:.3g}, "
                             f"above the densest local cell there ({float(rmax[i]):.4g} kg/m^3)")
+    solve_ring_walls(g, ring, p.rho_c)      # SpecimenError if no walls give every cell eq. 5

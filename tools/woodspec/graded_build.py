@@ -4,8 +4,9 @@ import math
 
 import numpy as np
 
-from .graded import graded_lattice_of, cell_densities
-from .lattice import HexLattice, WALL_H, WALL_L, hex_relative_density, rotation
+from .graded import graded_lattice_of
+from .graded_walls import cell_densities, solve_ring_walls
+from .lattice import HexLattice, hex_relative_density, rotation
 from .rings import RingFunction
 from .specimen import (KGM3, Outline, Specimen, SpecimenError, _Patch, _attach_loading_points, _lump, tie_bond_length,
                        _node_box, _quantised_grading, _summary, _wall_ring_position, prune)
@@ -73,17 +74,6 @@ def _cut(patch):
     return patch.pos[n_alive], newid[patch.walls[w_alive]], patch.kind[w_alive], patch.cols[w_alive]
 
 
-def _ring_thickness_range(g, ring, rho_c):
-    """Thinnest and thickest wall of a ring (all columns, both wall kinds)."""
-    K = np.arange(g.N)
-    xh = g.X / g.W
-    xl = (g.X + 0.5 * g.gaps) / g.W
-    th = g.wall_thickness(K, np.full(g.N, WALL_H), ring.density(xh) / rho_c)
-    tl = g.wall_thickness(K, np.full(g.N, WALL_L), ring.density(xl) / rho_c)
-    t = np.concatenate([th, tl])
-    return float(t.min()), float(t.max())
-
-
 def _wall_masses(p, g, kind, cols, wq):
     Lw = g.wall_length(cols, kind)
     rho_c = p.rho_c * KGM3
@@ -111,9 +101,9 @@ def build_graded(p):
     pos, walls, kind, cols = _cut(patch)
     patch.pos = patch.walls = patch.kind = patch.node_ok = patch.wall_ok = patch.cols = None
     wx, normal, origin = _wall_ring_position(p, patch, pos, walls)
-    rho = ring.density(wx)
-    w = g.wall_thickness(cols, kind, rho / p.rho_c)
-    grading = _quantised_grading(p, wx, rho, w, _ring_thickness_range(g, ring, p.rho_c), normal, origin)
+    rw = solve_ring_walls(g, ring, p.rho_c)
+    grading = _quantised_grading(p, wx, ring.density(wx), rw.thickness(cols, kind), rw.thickness_range(),
+                                 normal, origin)
     mw, Lw = _wall_masses(p, g, kind, cols, grading.wq)
     mass, inertia = _lump(mw, Lw, walls, len(pos))
     atoms = _attach_loading_points(p, patch.outline, cell, pos, walls, mass, inertia, grading)
@@ -126,31 +116,31 @@ def build_graded(p):
                     molecule=atoms.molecule)
     spec.wall_col = cols
     spec.meta = _summary(spec, patch, grading, atoms, cell)
-    _graded_summary(spec, g, scale, ring, Lw, atoms)
+    _graded_summary(spec, g, scale, rw, Lw, atoms)
     return spec
 
 
-def _graded_summary(spec, g, scale, ring, Lw, atoms):
+def _graded_summary(spec, g, scale, rw, Lw, atoms):
     """Replace the regular lattice's geometry and density entries of the summary."""
-    p, meta = spec.params, spec.meta
+    p, meta, ring = spec.params, spec.meta, spec.ring
     lat = dict(g.summary(scale), theta_deg_reference=p.theta_deg, h_over_l_reference=p.h_over_l,
                radial_size_profile_um=list(p.radial_size_um), periods=meta["lattice"]["periods"],
                beta_deg=p.beta_deg, frame=meta["lattice"]["frame"])
-    frac, area, r5 = cell_densities(g, ring, p.rho_c)
-    inner = np.ones(g.N, bool)
-    inner[[0, 1, g.N - 1]] = False         # cells with a wall on the ring interface
+    frac, area = cell_densities(g, rw.t_h, rw.t_l)
     rho_q = hex_relative_density(*g.cell_geometry(g.wall_local_run(spec.wall_col, spec.wall_kind)),
-                                                      spec.wall_wq) * p.rho_c
+                                 spec.wall_wq) * p.rho_c
     lw = Lw.sum()
     meta["lattice"] = lat
     meta["density"] = dict(
         ring_mean_kgm3=ring.mean(), ring_min_kgm3=ring.extremes()[0], ring_max_kgm3=ring.extremes()[1],
         cells_mean_kgm3=float((frac * area).sum() / area.sum() * p.rho_c),
-        cells_max_rel_dev_eq5_centre=float(np.max(np.abs(frac[inner] / r5[inner] - 1))),
+        cells_max_rel_dev_target=float(np.max(np.abs(frac / rw.target - 1))),
+        cells_target_kgm3=[float(rw.target.min() * p.rho_c), float(rw.target.max() * p.rho_c)],
+        wall_rule_newton_steps=rw.iterations,
         walls_quantised_mean_kgm3=float((rho_q * Lw).sum() / lw),
         lumped_mean_kgm3=float(spec.mass[:spec.n_nodes].sum() / (spec.outline.area * p.depth_um) / KGM3),
-        note="cells_*: exact area fraction of every cell of a ring with its walls' own thicknesses "
-             "(area-weighted mean; deviation from eq. 5 at the cell centre, interface cells excluded); "
-             "walls_quantised: local-cell density of the quantised walls, wall-length weighted")
+        note="cells_*: exact area fraction of every cell of a ring with its walls' continuous thicknesses "
+             "(area-weighted mean; largest deviation from its target, the mean of eq. 5 over the cell, "
+             "every cell); walls_quantised: local-cell density of the quantised walls, wall-length weighted")
     wmax = float(Lw.max())
     meta.update(wall_length_max_um=wmax, bond_length_max_um=max(wmax, tie_bond_length(atoms.ties)))

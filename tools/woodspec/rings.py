@@ -42,6 +42,26 @@ class RingFunction:
         """Ring-mean density int_0^1 rho*(x) dx (kg/m^3)."""
         return self.rho_min * (1.0 + 2.0 * self.a * _shape_integral(self.b, self.c))
 
+    def segment_moments(self, u0, u1, n=24):
+        """(M0, M1) = int rho* du and int rho* (u - u0) / (u1 - u0) du over segments
+        0 <= u0 < u1 <= 1 of one ring (arrays): the density moments of cells whose width
+        is linear in u. Gauss-Legendre of order n (x^b exp(c x) is analytic inside the
+        segment); on segments starting at the interface (u0 = 0) Gauss-Jacobi with the
+        weight u^b, so that the x^b of a non-integer b is integrated exactly too."""
+        from scipy.special import roots_jacobi, roots_legendre
+        u0, u1 = np.broadcast_arrays(np.asarray(u0, float), np.asarray(u1, float))
+        D = u1 - u0
+        tl, wl = roots_legendre(n)
+        tj, wj = roots_jacobi(n, 0.0, self.b)
+        at0 = u0 == 0.0
+        v = np.where(at0[..., None], 0.5 * (1.0 + tj), 0.5 * (1.0 + tl))   # (.., n) in [0, 1]
+        u = u0[..., None] + D[..., None] * v
+        shape = np.where(at0[..., None], np.exp(self.c * u) * (0.5 * D[..., None]) ** self.b * wj,
+                         np.power(u, self.b) * np.exp(self.c * u) * wl) * (0.5 * D[..., None])
+        s0, s1 = shape.sum(-1), (shape * v).sum(-1)
+        k = 2.0 * self.a * self.rho_min
+        return self.rho_min * D + k * s0, 0.5 * self.rho_min * D + k * s1
+
     def extremes(self):
         """(min, max) of rho* over 0 <= x <= 1 (exact: endpoints and the stationary
         point x = -b/c of x^b e^{cx})."""

@@ -16,7 +16,9 @@ sys.path.insert(0, str(REPO / "tools"))
 
 import woodspec as ws  # noqa: E402
 from woodspec.lattice import HexLattice, WALL_H, offset_polygon_fraction  # noqa: E402
-from woodspec.graded import GradedLattice, cell_densities  # noqa: E402
+from woodspec.graded import GradedLattice  # noqa: E402
+from woodspec.graded_walls import cell_densities, cell_targets, local_rule, solve_ring_walls  # noqa: E402
+from woodspec.specimen import SpecimenError  # noqa: E402
 from beamref.honeycomb import Honeycomb, periodic_stiffness  # noqa: E402
 from beamref.frame import periodic_frame_stiffness, specimen_stiffness  # noqa: E402
 
@@ -37,26 +39,90 @@ def graded(name):
     return _cache[name]
 
 
+def hexagon_mean_eq5(g, K, ring):
+    """eq. 5 averaged over cell K's hexagon by adaptive quadrature of eq5(x) x width(x)
+    (written out independently of cell_targets), kg/m^3."""
+    from scipy.integrate import quad
+    x0, x1, x2 = g.column_x(K - 1), g.column_x(K), g.column_x(K + 1)
+
+    def rho(x):
+        return float(eq5(np.mod(x / g.W, 1.0), ring.rho_min, ring.a, ring.b, ring.c))
+    kw = dict(epsabs=0, epsrel=2e-14, limit=200)
+    left = quad(lambda x: rho(x) * (g.h + 2 * g.s * (x - x0) / (x1 - x0)), x0, x1, **kw)[0]
+    right = quad(lambda x: rho(x) * (g.h + 2 * g.s * (x2 - x) / (x2 - x1)), x1, x2, **kw)[0]
+    return (left + right) / ((x2 - x0) * g.P)
+
+
 @pytest.mark.parametrize("name", ["block", "rt", "tr"])
-def test_wall_local_density_is_eq5(name):
-    """Every wall's local cell (h, its run, rise) with the wall's thickness has eq. 5's
-    density at the wall midpoint, to round-off; thicknesses within the reported range."""
+def test_every_cell_is_its_eq5_mean(name):
+    """Every cell of the ring (interface cells included), with its walls' thicknesses as
+    written to the specimen (continuous), has the mean of eq. 5 over its area to 1e-12
+    (exact polygon-offset fraction against adaptive quadrature); the area mean of the cells
+    is eq. 5's ring mean to 1e-12 (the cells tile the ring), and that is 500 kg/m^3 within
+    the defaults' 4-digit rounding; thicknesses within the reported range."""
     s = graded(name)
     g = s.graded
-    h, l, th = g.cell_geometry(g.wall_local_run(s.wall_col, s.wall_kind))
-    c, sn = np.cos(th), np.sin(th)          # the relative density written out independently
-    rho = (s.wall_w * (h + 2 * l) - (2 - sn) / (2 * c) * s.wall_w ** 2) / (2 * l * c * (h + l * sn))
-    np.testing.assert_allclose(rho * RHO_C, eq5(s.wall_x), rtol=1e-12)
+    t_h, t_l = np.zeros(g.N), np.zeros(g.N)
+    hw = s.wall_kind == WALL_H
+    for sel, t in ((hw, t_h), (~hw, t_l)):
+        col = s.wall_col[sel] % g.N
+        t[col] = s.wall_w[sel]
+        assert np.array_equal(t[col], s.wall_w[sel])          # one thickness per column and kind
+        assert len(np.unique(col)) == g.N
+    frac, area = cell_densities(g, t_h, t_l)
+    ref = np.array([hexagon_mean_eq5(g, K, s.ring) for K in range(g.N)]) / RHO_C
+    np.testing.assert_allclose(frac, ref, rtol=1e-12)
+    mean = (frac * area).sum() / area.sum() * RHO_C
+    assert mean == pytest.approx(s.ring.mean(), rel=1e-12)
+    assert s.ring.mean() == pytest.approx(500.0, abs=0.05)
+    assert s.meta["density"]["cells_mean_kgm3"] == pytest.approx(s.ring.mean(), rel=1e-12)
+    assert s.meta["density"]["cells_max_rel_dev_target"] < 1e-12
     lo, hi = s.meta["thickness"]["range_um"]
     assert lo <= s.wall_w.min() + 1e-12 and s.wall_w.max() <= hi + 1e-12
+    assert lo == pytest.approx(min(t_h.min(), t_l.min()), rel=1e-12)
+
+
+def test_cell_targets_and_local_rule():
+    """cell_targets = adaptive quadrature of eq. 5 over the hexagons (also for a
+    non-integer exponent b: Gauss-Jacobi at the interface); the area-mean of the targets is
+    the ring mean. The local rule alone (every wall the local cell's inversion at eq. 5 of
+    its midpoint, the rule before) misses its cells by more than 1e-4 inside the ring and
+    by more than 10 % beside the interface: the test above would fail with it."""
+    s = graded("block")
+    g = s.graded
+    for ring in (s.ring, ws.RingFunction(300.0, 0.4, 1.7, 0.9)):
+        tg = cell_targets(g, ring, RHO_C)
+        ref = np.array([hexagon_mean_eq5(g, K, ring) for K in range(g.N)]) / RHO_C
+        np.testing.assert_allclose(tg, ref, rtol=1e-13)
+        area = (np.roll(g.gaps, 1) + g.gaps) * g.P
+        assert (tg * area).sum() / area.sum() * RHO_C == pytest.approx(ring.mean(), rel=1e-13)
+    frac0, _ = cell_densities(g, *local_rule(g, s.ring, RHO_C))
+    dev0 = np.abs(frac0 / cell_targets(g, s.ring, RHO_C) - 1)
+    assert 1e-4 < np.max(dev0[2:-1]) < 4e-4 and np.max(dev0) > 0.1
+
+
+def test_wall_rule_is_local_correction():
+    """The rule is the local rule plus the uniform thickenings of the two cells of each
+    wall: the walls 12 columns or more from the interface move by less than 1 %,
+    the Newton solve converges in a few steps; too dense a ring is a SpecimenError."""
+    s = graded("block")
+    g = s.graded
+    rw = solve_ring_walls(g, s.ring, RHO_C)
+    t0_h, t0_l = local_rule(g, s.ring, RHO_C)
+    K = np.arange(g.N)
+    np.testing.assert_allclose(rw.t_h, t0_h + rw.mu[K - 1] + rw.mu[(K + 1) % g.N], rtol=1e-14)
+    np.testing.assert_allclose(rw.t_l, t0_l + rw.mu + rw.mu[(K + 1) % g.N], rtol=1e-14)
+    far = (K >= 12) & (K <= g.N - 12)
+    assert np.max(np.abs(rw.t_h / t0_h - 1)[far]) < 0.01 and np.max(np.abs(rw.t_l / t0_l - 1)[far]) < 0.01
+    assert rw.iterations <= 8 and rw.residual < 1e-13
+    with pytest.raises(SpecimenError, match="local cell"):
+        ws.build(ws.Params(cell_shape="graded", preset="block", periodic=True, rho_min=700.0))
 
 
 def test_block_geometry_and_cells():
     """Periodic graded block: h walls along T, T period and tangential size fixed, the
-    h walls sit on the columns at ring position X_K / W; every cell's exact area fraction
-    (its walls' own thicknesses) is eq. 5 at its centre within 4e-4 (interface cells aside),
-    the ring mean is 500 kg/m^3 (eq. 5) and 0.2 % from it for the cells; radial sizes
-    span the profile 40 -> 12 um (x common scale), 30 um tangential."""
+    h walls sit on the columns at ring position X_K / W; radial sizes span the profile
+    40 -> 12 um (x common scale), 30 um tangential (the cells' densities: the tests above)."""
     s = graded("block")
     g = s.graded
     d = s.pos[s.bonds[:s.n_walls, 1]] - s.pos[s.bonds[:s.n_walls, 0]]
@@ -69,12 +135,6 @@ def test_block_geometry_and_cells():
     np.testing.assert_allclose(s.wall_x[hw], g.X[s.wall_col[hw] % g.N] / g.W, atol=1e-12)
     assert g.h + 2 * g.s == pytest.approx(30.0, rel=1e-12)
     assert yhi - ylo == pytest.approx(round((yhi - ylo) / g.a2) * g.a2, rel=1e-12)
-    frac, area, r5 = cell_densities(g, s.ring, RHO_C)
-    inner = np.ones(g.N, bool)
-    inner[[0, 1, g.N - 1]] = False
-    assert np.max(np.abs(frac[inner] / r5[inner] - 1)) < 4e-4
-    assert s.ring.mean() == pytest.approx(500.0, abs=0.05)
-    assert (frac * area).sum() / area.sum() * RHO_C == pytest.approx(500.0, rel=2e-3)
     lat = s.meta["lattice"]
     sc = lat["size_scale"]
     assert abs(sc - 1) < 0.02
