@@ -89,7 +89,8 @@ def _report(p, m, res, m0, target, names):
         print(line)
     if res.scan:
         print("column count per ring: cost 0.5 sum (w ln(modulus/target))^2 = "
-              + ", ".join(f"{n}: {c:.4g}" for n, c in res.scan))
+              + ", ".join(f"{n}: {c:.4g}" for n, c in res.scan)
+              + (f"; no graded walls on the fit's path at {', '.join(map(str, res.failed))}" if res.failed else ""))
     S, snames = sensitivities(p)
     print("sensitivities d ln(modulus) / d ln(parameter):")
     print(f"{'':<8}" + "".join(f"{n:>11}" for n in snames))

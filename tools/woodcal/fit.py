@@ -14,6 +14,8 @@ import math
 
 import numpy as np
 
+from woodspec.specimen import SpecimenError
+
 from .model import KEYS, fit_params, ring_moduli, sizes_for_columns, with_values
 
 TABLE_RADIAL_UM = (12.0, 40.0)      # Wittel et al., cell wall table, radial size l_R
@@ -107,37 +109,43 @@ def calibrate(base, target, names=None, weights=None, columns=None, coarse=8):
     theta, Ec and the size ratio late/early (bounded so that both radial sizes stay in
     the table) at fixed column counts; the count is searched outside the least squares
     (it would make the moduli jump): ``columns`` (a list) or every ``coarse``-th feasible
-    count, then a walk by 2 from the best while the cost falls. Returns (params, moduli, scipy result), the
-    result with ``.n_columns`` and ``.scan`` [(count, cost)]."""
+    count, then a walk by 2 from the best while the cost falls; a count whose fit meets a
+    lattice without graded walls (SpecimenError) is skipped. Returns (params, moduli, scipy
+    result), the result with ``.n_columns``, ``.scan`` [(count, cost)] and ``.failed`` (counts)."""
     names = names or fit_params(base.graded)
     wts = np.ones(len(KEYS)) if weights is None else np.asarray(weights, float)
     if "size_ratio" not in names:
         p, res = _fit(base, target, names, wts, None)
-        res.n_columns, res.scan = None, []
+        res.n_columns, res.scan, res.failed = None, [], []
         return p, ring_moduli(p)[0], res
     feas = feasible_columns(base)
     if not feas:
         raise ValueError("no column count of the ring has radial sizes within the table")
-    done = {}
+    done, failed = {}, []
 
     def run(N):
-        if N not in done and N in feas:
-            done[N] = _fit(base, target, names, wts, N)
+        if N not in done and N not in failed and N in feas:
+            try:
+                done[N] = _fit(base, target, names, wts, N)
+            except SpecimenError:            # no walls give every cell eq. 5 on the fit's path
+                failed.append(N)
         return done.get(N)
     todo = list(columns) if columns else feas[::coarse] + [feas[-1]]
     for N in todo:
         run(N)
+    if not done:
+        raise ValueError(f"none of the column counts {todo} is feasible within the table"
+                         + (f" (no graded walls at {failed})" if failed else ""))
     if not columns:                          # walk from the best count while the cost falls
         for step in (2, -2):
             N = min(done, key=lambda n: done[n][1].cost)
             while run(N + step) is not None and done[N + step][1].cost < done[N][1].cost:
                 N += step
-    if not done:
-        raise ValueError(f"none of the column counts {list(columns)} is feasible within the table")
     N = min(done, key=lambda n: done[n][1].cost)
     p, res = done[N]
     res.n_columns = N
     res.scan = sorted((n, float(r.cost)) for n, (_, r) in done.items())
+    res.failed = sorted(failed)
     return p, ring_moduli(p)[0], res
 
 

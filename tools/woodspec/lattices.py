@@ -15,7 +15,7 @@ spruce: the ring-graded cell shape fitted to the spruce moduli (E_R 1200, E_T 80
 """
 LATTICES = {
     "paper": {},
-    "spruce": dict(cell_shape="graded", theta=17.6647, Ec=1.05373e7, radial_size=[34.9148, 12.0]),
+    "spruce": dict(cell_shape="graded", theta=18.3688, Ec=1.05578e7, radial_size=[36.1677, 12.0]),
 }
 
 

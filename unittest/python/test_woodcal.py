@@ -73,8 +73,8 @@ def test_spruce_lattice_is_the_fit():
     """LATTICES['spruce'] holds woodcal's spruce fit (equal weights, Gc = Ec/2) to the
     digits written, at its column count (the best of it and both neighbours)."""
     sp = LATTICES["spruce"]
-    p, m, res = calibrate(graded(), SPRUCE, columns=[74, 76, 78])
-    assert res.n_columns == 76 == graded_lattice_of(graded(theta_deg=sp["theta"], radial_size_um=tuple(
+    p, m, res = calibrate(graded(), SPRUCE, columns=[72, 74, 76])
+    assert res.n_columns == 74 == graded_lattice_of(graded(theta_deg=sp["theta"], radial_size_um=tuple(
         sp["radial_size"])))[0].N
     assert p.theta_deg == pytest.approx(sp["theta"], rel=1e-5)
     assert p.Ec == pytest.approx(sp["Ec"], rel=1e-5)
@@ -87,7 +87,7 @@ def test_cli_output(tmp_path):
     """woodcal_cli.py: the four moduli of target, start and fit with their deviations, the
     bound reached, the lattice against the table, sensitivities, woodspec options that
     rebuild the fitted lattice."""
-    r = subprocess.run(["/usr/bin/python3", CAL, "--columns", "76"], cwd=tmp_path, capture_output=True,
+    r = subprocess.run(["/usr/bin/python3", CAL, "--columns", "74"], cwd=tmp_path, capture_output=True,
                        text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     out = r.stdout
@@ -106,7 +106,7 @@ def test_cli_output(tmp_path):
                        capture_output=True, text=True)
     assert s.returncode == 0, s.stderr
     meta = json.load(open(tmp_path / "fit.json"))
-    assert meta["lattice"]["columns_per_ring"] == 76
+    assert meta["lattice"]["columns_per_ring"] == 74
     assert meta["parameters"]["theta_deg"] == pytest.approx(LATTICES["spruce"]["theta"], rel=1e-5)
 
 
