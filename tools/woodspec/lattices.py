@@ -9,8 +9,9 @@ spruce: the ring-graded cell shape fitted to the spruce moduli (E_R 1200, E_T 80
         G_RT 50 MPa, nu_RT 0.38) with the exact periodic frame of one 1 mm ring,
         within the paper's table (radial cell size 12-40 um, tangential 30 um), by
             /usr/bin/python3 tools/woodcal_cli.py
-        (equal weights on the four log residuals, G_c = E_c / 2). Its moduli: E_R -1.6 %,
-        E_T +16.3 %, G_RT -12.6 %, nu_RT +24.3 % (the latewood size at the table's 12 um;
+        (equal weights on the four log residuals, G_c = E_c / 2; the walls: every cell
+        eq. 5's mean over it, graded_walls.py). Its moduli: E_R +0.2 %, E_T +13.9 %,
+        G_RT -12.4 %, nu_RT +27.0 % (the latewood size at the table's 12 um;
         doc/paper_deviations.md). test_woodcal.py checks that these values are the fit's.
 """
 LATTICES = {
