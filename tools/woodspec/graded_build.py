@@ -136,11 +136,12 @@ def _graded_summary(spec, g, scale, rw, Lw, atoms):
         cells_mean_kgm3=float((frac * area).sum() / area.sum() * p.rho_c),
         cells_max_rel_dev_target=float(np.max(np.abs(frac / rw.target - 1))),
         cells_target_kgm3=[float(rw.target.min() * p.rho_c), float(rw.target.max() * p.rho_c)],
-        wall_rule_newton_steps=rw.iterations,
+        wall_rule_newton_steps=rw.iterations, walls_max_rel_change_local_rule=rw.max_rel_change(),
         walls_quantised_mean_kgm3=float((rho_q * Lw).sum() / lw),
         lumped_mean_kgm3=float(spec.mass[:spec.n_nodes].sum() / (spec.outline.area * p.depth_um) / KGM3),
         note="cells_*: exact area fraction of every cell of a ring with its walls' continuous thicknesses "
              "(area-weighted mean; largest deviation from its target, the mean of eq. 5 over the cell, "
-             "every cell); walls_quantised: local-cell density of the quantised walls, wall-length weighted")
+             "every cell); walls_max_rel_change_local_rule: largest |t / t0 - 1| against the local cells' rule "
+             "(graded_walls.py); walls_quantised: local-cell density of the quantised walls, wall-length weighted")
     wmax = float(Lw.max())
     meta.update(wall_length_max_um=wmax, bond_length_max_um=max(wmax, tie_bond_length(atoms.ties)))

@@ -9,15 +9,19 @@ cell) included.
 
 Thickness of a wall: the local rule t0 (the local regular cell's exact inversion at the
 eq. 5 density of the wall midpoint, lattice.hex_thickness with GradedLattice.local_cells;
-every cell within 2e-4 of its target away from the ring interface, 14 % off beside it)
-plus mu_a + mu_b, the uniform thickenings of the wall's two cells (the h wall on column
-K: cells K-1, K+1; the inclined walls of gap K: cells K, K+1). The N thickenings of a
-ring are fixed by its N cells (Newton on the closed-form solid fraction cell_fraction:
-strips minus corner kites, analytic Jacobian, pentadiagonal periodic, solved dense). A
-cell that corrects all its walls keeps the correction local (spruce: below 1 % twelve
-columns from the interface, 1e-4 further in); one density parameter per column (the h
-wall and the inclined walls of a gap) also solves it, but its one-sided coupling
-propagates the interface's correction as an oscillation of 5-25 % through the latewood.
+every cell within 2.3e-4 of its target away from the ring interface, 14 % off beside it)
+times exp(mu_a + mu_b), the factors by which the wall's two cells scale all their walls
+(the h wall on column K: cells K-1, K+1; the inclined walls of gap K: cells K, K+1). The
+N factors of a ring are fixed by its N cells (Newton on the closed-form solid fraction
+cell_fraction: strips minus corner kites, analytic Jacobian, pentadiagonal periodic,
+solved dense). Why this parameterisation (measured on the default, spruce and woodcal's
+lattices, doc/specimen_tool.md): a cell that corrects all its own walls keeps the
+correction local (below 0.2 % twelve columns from the interface); one density per column
+(the h wall and the inclined walls of a gap at one local-cell density) couples one-sided
+and carries the interface's correction as a 5-25 % oscillation through the latewood;
+additive thickenings (t0 + mu_a + mu_b) thin the earlywood walls beside the interface by
+more (-18 % against -13 %) and reach zero thickness in rings with large latewood cells, the
+factors keep every wall positive.
 The check cell_densities is the independent polygon-offset formula
 (lattice.offset_polygon_fraction).
 """
@@ -77,7 +81,7 @@ def cell_fraction(g, t_h, t_l):
 @dataclass(frozen=True)
 class RingWalls:
     """The solved rule of one ring: thicknesses of the h wall on column K (t_h) and the
-    inclined walls of gap K (t_l), the local rule's (t0_h, t0_l), the cells' thickenings
+    inclined walls of gap K (t_l), the local rule's (t0_h, t0_l), the cells' log factors
     mu and targets, the largest relative residual |fraction / target - 1|."""
     t_h: np.ndarray
     t_l: np.ndarray
@@ -113,13 +117,15 @@ def local_rule(g, ring, rho_c):
 def _walls(g, t0_h, t0_l, mu):
     K = np.arange(g.N)
     Kp = (K + 1) % g.N
-    return t0_h + mu[K - 1] + mu[Kp], t0_l + mu + mu[Kp]
+    return t0_h * np.exp(mu[K - 1] + mu[Kp]), t0_l * np.exp(mu + mu[Kp])
 
 
-def _jacobian(g, dfrac):
+def _jacobian(g, dfrac, t_h, t_l):
     """d fraction_K / d mu_j: the four wall groups of cell K (h K-1, gap K-1, gap K,
-    h K+1) with their second cells K-2, K-1, K+1, K+2; every group also has cell K."""
+    h K+1) with their second cells K-2, K-1, K+1, K+2; every group also has cell K
+    (d t / d mu = t)."""
     K = np.arange(g.N)
+    dfrac = dfrac * np.stack([t_h[K - 1], t_l[K - 1], t_l, t_h[(K + 1) % g.N]])
     J = np.zeros((g.N, g.N))
     np.add.at(J, (K, K), dfrac.sum(axis=0))
     for row, dk in zip(dfrac, (-2, -1, 1, 2)):
@@ -129,8 +135,8 @@ def _jacobian(g, dfrac):
 
 def solve_ring_walls(g, ring, rho_c, max_iter=30):
     """RingWalls of the GradedLattice g with eq. 5 (ring) and wall density rho_c: Newton
-    on cell_fraction(mu) = cell_targets. SpecimenError if it does not converge, a wall is
-    not positive or a cell's void loses an edge."""
+    on cell_fraction(mu) = cell_targets. SpecimenError if it does not converge or a
+    cell's void loses an edge."""
     from .specimen import SpecimenError
     target = cell_targets(g, ring, rho_c)
     try:
@@ -140,17 +146,16 @@ def solve_ring_walls(g, ring, rho_c, max_iter=30):
     mu = np.zeros(g.N)
     for it in range(max_iter + 1):
         t_h, t_l = _walls(g, t0_h, t0_l, mu)
-        if min(t_h.min(), t_l.min()) <= 0:
-            k = int(np.argmin(np.minimum(t_h, t_l)))
-            raise SpecimenError(f"graded walls: a wall on column {k} (x = {g.X[k] / g.W:.3g}) would need a "
-                                "thickness <= 0 to give its cells eq. 5")
         frac, dfrac, edge = cell_fraction(g, t_h, t_l)
         F = frac - target
         res = float(np.max(np.abs(F / target)))
         if res < 0.05 * RESIDUAL_TOL or it == max_iter:
             break
-        step = np.linalg.solve(_jacobian(g, dfrac), F)
-        if not np.any(step):
+        try:
+            step = np.linalg.solve(_jacobian(g, dfrac, t_h, t_l), F)
+        except np.linalg.LinAlgError:
+            break
+        if not np.any(step) or not np.all(np.isfinite(step)):
             break
         mu = mu - step
     if not res < RESIDUAL_TOL:

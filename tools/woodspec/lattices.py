@@ -10,13 +10,13 @@ spruce: the ring-graded cell shape fitted to the spruce moduli (E_R 1200, E_T 80
         within the paper's table (radial cell size 12-40 um, tangential 30 um), by
             /usr/bin/python3 tools/woodcal_cli.py
         (equal weights on the four log residuals, G_c = E_c / 2; the walls: every cell
-        eq. 5's mean over it, graded_walls.py). Its moduli: E_R +0.2 %, E_T +13.9 %,
-        G_RT -12.4 %, nu_RT +27.0 % (the latewood size at the table's 12 um;
+        eq. 5's mean over it, graded_walls.py). Its moduli: E_R +0.5 %, E_T +13.5 %,
+        G_RT -12.4 %, nu_RT +26.9 % (the latewood size at the table's 12 um;
         doc/paper_deviations.md). test_woodcal.py checks that these values are the fit's.
 """
 LATTICES = {
     "paper": {},
-    "spruce": dict(cell_shape="graded", theta=18.3688, Ec=1.05578e7, radial_size=[36.1677, 12.0]),
+    "spruce": dict(cell_shape="graded", theta=18.2447, Ec=1.0538e7, radial_size=[36.1677, 12.0]),
 }
 
 

@@ -102,21 +102,25 @@ def test_cell_targets_and_local_rule():
 
 
 def test_wall_rule_is_local_correction():
-    """The rule is the local rule plus the uniform thickenings of the two cells of each
-    wall: the walls 12 columns or more from the interface move by less than 1 %,
-    the Newton solve converges in a few steps; too dense a ring is a SpecimenError."""
+    """The rule is the local rule times the factors exp(mu) of the two cells of each wall:
+    the walls 12 columns or more from the interface move by less than 1 %, the Newton solve
+    converges in a few steps; too dense a ring, or one whose small latewood cells cannot take
+    the interface's correction (a void edge vanishes), is a SpecimenError."""
     s = graded("block")
     g = s.graded
     rw = solve_ring_walls(g, s.ring, RHO_C)
     t0_h, t0_l = local_rule(g, s.ring, RHO_C)
     K = np.arange(g.N)
-    np.testing.assert_allclose(rw.t_h, t0_h + rw.mu[K - 1] + rw.mu[(K + 1) % g.N], rtol=1e-14)
-    np.testing.assert_allclose(rw.t_l, t0_l + rw.mu + rw.mu[(K + 1) % g.N], rtol=1e-14)
+    np.testing.assert_allclose(rw.t_h, t0_h * np.exp(rw.mu[K - 1] + rw.mu[(K + 1) % g.N]), rtol=1e-14)
+    np.testing.assert_allclose(rw.t_l, t0_l * np.exp(rw.mu + rw.mu[(K + 1) % g.N]), rtol=1e-14)
     far = (K >= 12) & (K <= g.N - 12)
     assert np.max(np.abs(rw.t_h / t0_h - 1)[far]) < 0.01 and np.max(np.abs(rw.t_l / t0_l - 1)[far]) < 0.01
     assert rw.iterations <= 8 and rw.residual < 1e-13
+    assert s.meta["density"]["walls_max_rel_change_local_rule"] == pytest.approx(rw.max_rel_change(), rel=1e-12)
     with pytest.raises(SpecimenError, match="local cell"):
         ws.build(ws.Params(cell_shape="graded", preset="block", periodic=True, rho_min=700.0))
+    with pytest.raises(SpecimenError, match="void edge vanishes"):
+        ws.build(ws.Params(cell_shape="graded", preset="block", periodic=True, radial_size_um=(16.0, 12.0)))
 
 
 def test_block_geometry_and_cells():
