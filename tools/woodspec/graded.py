@@ -16,6 +16,7 @@ d(x) = d_early + (d_late - d_early) f(x), f = (rho(x) - rho(0)) / (rho(1) - rho(
 (eq. 5): column positions X_K = W Phi^-1(K / N), Phi(x) the normalised integral of
 2 / d, N the even number of gaps nearest to W int 2/d dx (so the sizes are scaled by a
 common factor close to 1, reported). Column 0 lies on the ring interface.
+The wall thicknesses (every cell the mean of eq. 5 over its area): graded_walls.py.
 """
 from dataclasses import dataclass
 import math

@@ -100,7 +100,7 @@ def test_cli_output(tmp_path):
     assert "d_late = 12 at its lower bound" in out
     assert re.search(r"radial cell size [\d.]+-[\d.]+ um \(table 12-40\), tangential 30 um", out)
     assert "wall thickness" in out and "(table 1.6-5 um" in out
-    assert re.search(r"^nu_RT\s+[-\d.]+\s+0\.000\s+[-\d.]+$", out, re.M)    # nu does not depend on Ec
+    assert re.search(r"^nu_RT\s+[-\d.]+\s+-?0\.000\s+[-\d.]+$", out, re.M)   # nu does not depend on Ec (sign: round-off)
     opts = re.search(r"^woodspec options: (.*)$", out, re.M).group(1).split()
     s = subprocess.run(["/usr/bin/python3", SPEC, "block", "--periodic", *opts, "-o", "fit.data"], cwd=tmp_path,
                        capture_output=True, text=True)
