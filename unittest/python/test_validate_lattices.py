@@ -37,7 +37,10 @@ def _var(args, name):
     return args[i[0] + 2]
 
 
-def test_both_lattices_plan_every_run_with_their_own_var_lattice_and_directory(recorded):
+def test_both_lattices_plan_every_run_with_their_own_var_lattice_and_directory(recorded, monkeypatch):
+    # one (p1, p2) for both lattices here, so that their plans must agree run for run (the
+    # decks' own p1 per lattice moves the sweep's points: test_validate_p2)
+    monkeypatch.setattr(validate, "deck_p", lambda lattice="paper": (5.0e3, validate.DECK_P2))
     dirs, calls = recorded(BOTH)
     single = validate.plan_runs(validate.parse_args(BOTH[3:]), REPO / "nowhere")
     assert len(calls) == 2 * len(single)                    # every run of the paper plan, for each lattice
