@@ -209,6 +209,17 @@ def run(cwd, deck, args=(), log="run.txt"):
     return cwd
 
 
+# what tension.lmp prints when its pull reached nsteps_max (t_max) before the specimen separated
+STOPPED_EARLY = "WOODBEAM: WARNING: the pull stopped at nsteps_max"
+
+
+def stopped_early(d):
+    """Whether the tension run in d stopped at its step limit before final failure (such a
+    run is not finished: --reuse runs it again, --reuse-only leaves it out)."""
+    log = d / "log.lammps"
+    return log.is_file() and STOPPED_EARLY in log.read_text(errors="replace")
+
+
 def tension_run_name(cfg, seed, p=None, size="default", rings="outward", lattice="paper"):
     """The run directory's name of a tension_job (the lattice_tag last)."""
     base = cfg if rings == "outward" else f"{cfg}_{rings}"
@@ -223,7 +234,7 @@ def tension_job(ex, cfg, seed, reuse, p=None, size="default", rings="outward", l
     base, tag = (cfg if rings == "outward" else f"{cfg}_{rings}"), lattice_tag(lattice)
     d = ex / tension_run_name(cfg, seed, p, size, rings, lattice)
     csv = d / "out" / f"{base}_{size}{tag}_load_displacement.csv"
-    if reuse and csv.is_file() and (d / "out" / "cracks.final.dump").is_file():
+    if reuse and csv.is_file() and (d / "out" / "cracks.final.dump").is_file() and not stopped_early(d):
         return d
     if reuse == ONLY:
         return None

@@ -427,3 +427,25 @@ def test_lattice_var(tmp_path):
             "graded", sp["theta"], sp["Ec"], sp["radial_size"])
         assert re.search(r"timestep = 0\.0004 ", text)
     assert not list(d.glob("rt45_default.*"))
+
+
+def test_step_limit_is_simulated_time(tmp_path):
+    """The pull's step limit is t_max / dt: the spruce lattice (half the dt) gets twice the
+    steps of the paper lattice for the same t_max; a run stopped there before the specimen
+    separated says so (WOODBEAM: WARNING), and validate.py does not count it as finished."""
+    sys.path.insert(0, str(EX))
+    import validate
+    root = copy_examples(tmp_path, ["rt45_tension"])
+    d = root / "rt45_tension"
+    (d / "in.small").write_text(f'variable tool_args index "{SMALL}"\nvariable t_max index 0.08\n'
+                                "variable chunk index 100\ninclude in.rt45_tension\n")
+    for lattice, steps, dt in (("paper", 100, "0.0008"), ("spruce", 200, "0.0004")):
+        proc = subprocess.run([LMP, "-in", "in.small", "-var", "lattice", lattice, "-log", "log.lammps"],
+                              cwd=d, capture_output=True, text=True, timeout=300, stdin=subprocess.DEVNULL)
+        text = proc.stdout + proc.stderr
+        assert proc.returncode == 0, text[-3000:]
+        assert (f"WOODBEAM: WARNING: the pull stopped at nsteps_max = {steps} steps "
+                f"(t_max 0.08 us at dt {dt} us) before the specimen separated") in text
+        assert validate.stopped_early(d)
+    (d / "log.lammps").write_text(text.replace(validate.STOPPED_EARLY, "WOODBEAM: separated"))
+    assert not validate.stopped_early(d)
