@@ -449,3 +449,7 @@ def test_step_limit_is_simulated_time(tmp_path):
         assert validate.stopped_early(d)
     (d / "log.lammps").write_text(text.replace(validate.STOPPED_EARLY, "WOODBEAM: separated"))
     assert not validate.stopped_early(d)
+    bad = subprocess.run([LMP, "-in", "in.small", "-var", "t_max", "0", "-log", "none"], cwd=d,
+                         capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
+    assert ("WOODBEAM: ERROR: -var t_max 0 us at dt 0.0008 us gives nsteps_max 0, less than one chunk "
+            "of 100 steps") in bad.stdout + bad.stderr
