@@ -798,7 +798,10 @@ def intro_section(seeds, spent=None, missing=""):
             "(isolated early breaks broken statically, up to es_breaks = 8, to criticality es_target = 0.95)",
             "and is pulled on at 0.1 µm/µs (bench/README.md: its errors against 4x slower references).",
             "Column 'held/pulled': the ratio of the two loading points' loads on the rise to the peak",
-            "(1 = quasi-static).", ""]
+            "(1 = quasi-static).",
+            "Sizes: every specimen at the default size; RT45, where the paper's zig-zag is judged, also at the",
+            "paper size (6 x 3 mm), both ring orientations. RT and TR at the paper size (paper lattice, 3 seeds",
+            "each) are measured in bench/README.md against slower references: peak, counts, time to failure.", ""]
 
 
 def moduli_section(moduli_dir):
