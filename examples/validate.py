@@ -7,7 +7,7 @@ usage: examples/validate.py [--lattice paper [spruce]] [--seeds 4711 1234 777] [
 
 Runs, in a scratch copy of examples/ (default build/validation_runs, tools/ linked; the
 table of runs: plan_runs):
-* the three notched tension decks (rt, tr, rt45) for every seed (default size), and rt45
+* the three notched tension decks (rt, tr, rt45) for every seed, at the default size and
   at the paper size (--size large);
 * rt45 with the rings turned (-var rings inward) for every seed, at both sizes; rt45 at two
   more values of p1 for every seed (the checks of its zig-zag);
@@ -30,8 +30,8 @@ their sums, so a report assembled from the runs of several sessions says what it
 --reuse-only starts no run and reports the finished ones (runs still in flight left out).
 --calibration-only runs RT and TR and the sweep alone and prints the rule's picks (a new
 lattice's p1 first: every other run depends on it, the p2 points too).
-All runs with three seeds take well over an hour on 2 cores (the six paper-size runs
-12-17 min each, two at a time).
+All runs with three seeds take hours on 2 cores (the paper-size runs 1-40 min each on one
+core, two at a time; spruce's, at half the timestep, the longest).
 """
 import argparse
 import csv
@@ -44,7 +44,7 @@ import re
 import shutil
 import sys
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace  # noqa: F401 (replace: the tests build Measured variants)
 from pathlib import Path
 
 import numpy as np
@@ -510,7 +510,8 @@ def parse_args(argv=None):
     ap.add_argument("--skip-calibration", action="store_true",
                     help="leave out the p1/p2 sweep and the RT45 p1 runs (46 runs with 3 seeds)")
     ap.add_argument("--skip-large", action="store_true",
-                    help="leave out RT45 at the paper size (6 x 3 mm, one run per seed, ~12 min each on one core)")
+                    help="leave out the paper size (6 x 3 mm): RT, TR and RT45 (both ring orientations) per "
+                         "seed, 1-40 min each on one core")
     ap.add_argument("--calibration-only", action="store_true",
                     help="run only what the p1 and p2 calibration needs (RT and TR at the decks' p1 and p2 "
                          "and the sweep), print the sweep table and the rule's picks per lattice; no report")
@@ -526,7 +527,7 @@ def parse_args(argv=None):
 ONLY = "only"     # --reuse-only: the jobs return the finished runs, start none
 
 # groups of runs (the keys of execute's result)
-GROUPS = ("large", "inward_large", "inward", "rt45_p1", "tension", "other", "sweep", "sweep_p2")
+GROUPS = ("tension_large", "large", "inward_large", "inward", "rt45_p1", "tension", "other", "sweep", "sweep_p2")
 
 
 def plan_runs(a, ex):
@@ -548,6 +549,7 @@ def lattice_runs(a, ex, lattice):
         return ([("tension", (c, s), *tension(c, s)) for s in a.seeds for c in ("rt", "tr")]
                 + sweep_runs(a, tension, dp))
     if not a.skip_large:
+        plan += [("tension_large", (c, s), *tension(c, s, size="large")) for c in ("tr", "rt") for s in a.seeds]
         plan += [("large", s, *tension("rt45", s, size="large")) for s in a.seeds]
         plan += [("inward_large", s, *tension("rt45", s, size="large", rings="inward")) for s in a.seeds]
     # RT45 with the rings turned (-var rings inward): every seed, both sizes
@@ -596,6 +598,13 @@ class Measured:
     moduli: Path               # run directory of examples/moduli or None
     nail: dict                 # nail_measures or None
     lattice: str = "paper"     # the decks' -var lattice of these runs
+    tension_large: dict = field(default_factory=dict)   # "rt"/"tr" -> seed -> result, paper size
+
+    @property
+    def results_large(self):
+        """cfg -> seed -> result at the paper size ({} unless RT, TR and RT45 all ran there)."""
+        r = {**self.tension_large, "rt45": self.large}
+        return r if all(r.get(c) for c in CFGS) else {}
 
     @property
     def tag(self):
@@ -619,7 +628,9 @@ def measure(seeds, dirs, lattice="paper"):
                  inward_large={s: res(d, "rt45", "large", "rt45_inward") for s, d in dirs["inward_large"].items()},
                  p45={p1: {s: res(dirs["rt45_p1"][(p1, s)], "rt45") for s in seeds} for p1 in RT45_P1}
                  if dirs["rt45_p1"] else {},
-                 sweep=None, moduli=dirs["other"].get("moduli"), nail=None, lattice=lattice)
+                 sweep=None, moduli=dirs["other"].get("moduli"), nail=None, lattice=lattice,
+                 tension_large={c: {s: res(d, c, "large") for (cc, s), d in dirs["tension_large"].items() if cc == c}
+                                for c in ("rt", "tr") if any(cc == c for cc, _ in dirs["tension_large"])})
     if dirs["sweep"] or dirs["sweep_p2"]:
         m.sweep = sweep_results(seeds, {**dirs["sweep"], **dirs["sweep_p2"]}, m.p,
                                 {c: list(results[c].values()) for c in ("rt", "tr")}, res)
@@ -660,6 +671,9 @@ def figures(m, dirs, figdir):
     if m.large:
         shutil.copy(next(iter(dirs["large"].values())) / "out" / f"rt45_large{t}_cracks.png",
                     figdir / figure_name("rt45_large_cracks", t))
+    for c in m.tension_large:       # the first seed run of each
+        d = next(d for (cc, _), d in dirs["tension_large"].items() if cc == c)
+        shutil.copy(d / "out" / f"{c}_large{t}_cracks.png", figdir / figure_name(f"{c}_large_cracks", t))
     plot_curves(m.results, seeds, figdir / figure_name("load_displacement", t))
     for c in CFGS:
         shutil.copy(dirs["tension"][(c, seeds[0])] / "out" / f"{c}_default{t}_cracks.png",
@@ -713,7 +727,7 @@ def pick_line(sweep, seeds, lattice):
 
 
 # what the report calls the groups of runs (missing_text)
-GROUP_NAMES = {"large": "RT45 at the paper size", "inward_large": "RT45 at the paper size, rings turned",
+GROUP_NAMES = {"tension_large": "RT and TR at the paper size", "large": "RT45 at the paper size", "inward_large": "RT45 at the paper size, rings turned",
                "inward": "RT45, rings turned", "rt45_p1": "RT45 at other p1", "tension": "RT, TR, RT45",
                "other": "moduli and nail", "sweep": "the p1 sweep",
                "sweep_p2": "the p2 sweep at the decks' p1"}
@@ -776,9 +790,10 @@ def lattice_sections(m):
     """The sections of one lattice's runs."""
     means = seed_means(m.results)
     return [*moduli_section(m.moduli), *calibration_section(m.sweep, len(m.seeds), m.lattice),
-            *tension_section(m.results, means, m.tag), *wall_family_section(m.results),
+            *tension_section(m.results, means, m.tag, {**m.tension_large, "rt45": m.large}),
+            *wall_family_section(m.results),
             *latewood_text(latewood_groups(m)), *config_sections(m), *nail_section(m.nail, m.seeds, m.tag),
-            *summary_section(m, means), *peak_section(means)]
+            *summary_section(m, means), *summary_large_section(m), *peak_section(means)]
 
 
 def intro_section(seeds, spent=None, missing=""):
@@ -799,9 +814,10 @@ def intro_section(seeds, spent=None, missing=""):
             "and is pulled on at 0.1 µm/µs (bench/README.md: its errors against 4x slower references).",
             "Column 'held/pulled': the ratio of the two loading points' loads on the rise to the peak",
             "(1 = quasi-static).",
-            "Sizes: every specimen at the default size; RT45, where the paper's zig-zag is judged, also at the",
-            "paper size (6 x 3 mm), both ring orientations. RT and TR at the paper size (paper lattice, 3 seeds",
-            "each) are measured in bench/README.md against slower references: peak, counts, time to failure.", ""]
+            "Sizes: the notched specimens at the default and at the paper size (6 x 3 mm; RT45 with both ring",
+            "orientations), the nail at one. The decks' errors at the paper size against slower references",
+            "(paper lattice, 3 seeds: peak, counts, time to failure) are in bench/README.md: RT's within 1 %,",
+            "TR's peak up to +16 % (its pull at 0.04 µm/µs is not quasi-static there).", ""]
 
 
 def moduli_section(moduli_dir):
@@ -862,7 +878,9 @@ def seed_means(results):
     return {c: {k: seed_mean(list(results[c].values()), k) for k in TENSION_COLUMNS} for c in CFGS}
 
 
-def tension_section(results, means, tag=""):
+def tension_section(results, means, tag="", large=None):
+    """The table of the notched tension runs; large: cfg -> seed -> result at the paper size
+    (the rows of the configurations run there)."""
     L = ["## Notched tension: RT, TR, RT45", "",
          f"![load-displacement](validation/{figure_name('load_displacement', tag)})", "",
          "Mean ± sample standard deviation over the seeds (number of runs in brackets).",
@@ -880,10 +898,12 @@ def tension_section(results, means, tag=""):
          "| config | peak stress (MPa) | held/pulled end load, rise to the peak | disp. at peak (µm) | ruptures | peels | "
          "peel share | crack angle to load (°) | crack angle to rings (°) | tortuosity |",
          "|---|---|---|---|---|---|---|---|---|---|"]
-    for c in CFGS:
-        rs = list(results[c].values())
-        L.append(f"| {c.upper()} | " + " | ".join(fmt([r.get(k, np.nan) for r in rs], f)
-                                                  for k, f in TENSION_COLUMNS.items()) + " |")
+    rows = [(c.upper(), results[c]) for c in CFGS] + [(f"{c.upper()}, paper size", (large or {})[c])
+                                                     for c in CFGS if (large or {}).get(c)]
+    for label, by_seed in rows:
+        rs = list(by_seed.values())
+        L.append(f"| {label} | " + " | ".join(fmt([r.get(k, np.nan) for r in rs], f)
+                                             for k, f in TENSION_COLUMNS.items()) + " |")
     return L
 
 
@@ -913,6 +933,7 @@ def wall_family_section(results):
 def latewood_groups(m):
     """The groups of runs of latewood_text."""
     return ([(c.upper(), list(m.results[c].values())) for c in CFGS]
+            + [(f"{c.upper()}, paper size", list(rs.values())) for c, rs in m.tension_large.items()]
             + [("RT45, rings turned", list(m.inward.values()))]
             + ([("RT45, paper size", list(m.large.values()))] if m.large else [])
             + ([("RT45, paper size, rings turned", list(m.inward_large.values()))] if m.inward_large else []))
@@ -926,6 +947,10 @@ def config_sections(m):
         L += [f"### {c.upper()}", "", f"Paper: {PAPER[c]}.", "",
               f"![{c} cracks](validation/{figure_name(f'{c}_cracks', m.tag)})", "",
               "Per seed: " + "; ".join(seed_line(s, r) for s, r in zip(m.seeds, rs)) + ".", ""]
+        if m.tension_large.get(c):
+            L += [f"#### {c.upper()} at the paper size (`-var size large`, 6 x 3 mm, 0.75 mm notch)", "",
+                  f"![{c} large cracks](validation/{figure_name(f'{c}_large_cracks', m.tag)})", "",
+                  "Per seed: " + "; ".join(seed_line(s, r) for s, r in m.tension_large[c].items()) + ".", ""]
         if c == "rt45" and m.large:
             L += ["#### RT45 at the paper size (`-var size large`, 6 x 3 mm, 0.75 mm notch)", "",
                   "The paper's specimen: 2.5 times the default in every length, so the crack from the notch",
@@ -953,19 +978,9 @@ def nail_section(nail, seeds, tag=""):
 
 def summary_section(m, A):
     """The paper's observations, the measured numbers (A = seed_means) and RULES' verdicts."""
-    by_cfg = {c: list(m.results[c].values()) for c in CFGS}
-    R = RULE
     L = ["## Summary: the paper's observations and the measured numbers", "",
          "| observation (Wittel et al.) | measured (mean over the seeds) | reproduced? |", "|---|---|---|",
-         f"| {R['rt_along_rings'].says} | main crack {A['rt']['angle_ring_deg']:.0f}° from the ring tangent | "
-         f"{R['rt_along_rings'].verdict(by_cfg)} |",
-         f"| {R['rt_ruptures'].says} | peel share {A['rt']['peel_share']:.2f} | {R['rt_ruptures'].verdict(by_cfg)} |",
-         f"| {R['tr_radial'].says} | {A['tr']['angle_load_deg']:.0f}° to the load (90° = radial), tortuosity "
-         f"{A['tr']['tortuosity']:.2f} (RT {A['rt']['tortuosity']:.2f}) | "
-         f"{R['tr_radial'].verdict(by_cfg)}; {R['tr_smooth'].verdict(by_cfg)} |",
-         f"| {R['tr_peels'].says} | peel share {A['tr']['peel_share']:.2f} "
-         f"({A['tr']['peel_share'] / max(A['rt']['peel_share'], 1e-9):.1f}x RT) | {R['tr_peels'].verdict(by_cfg)} |",
-         f"| {R['rt45_mix'].says} | peel share {A['rt45']['peel_share']:.2f} | {R['rt45_mix'].verdict(by_cfg)} |",
+         *tension_rows(m.results, A),
          zigzag_row("RT45: radial start, deflection along the rings, sudden radial failure (zig-zag)",
                     "crack from the notch in breaking order, share radial / along the rings, default size: ",
                     m.results["rt45"], m.large),
@@ -973,6 +988,32 @@ def summary_section(m, A):
     if m.nail:
         L.append(nail_row(list(m.nail["seeds"].values())))
     return L
+
+
+def summary_large_section(m):
+    """The observations of the notched tension tests (tension_rows) at the paper size."""
+    if not m.results_large:
+        return []
+    return ["", "The same observations at the paper size (`-var size large`; the RT45 zig-zag at the paper size "
+            "is in the table above):", "",
+            "| observation (Wittel et al.) | measured at the paper size (mean over the seeds) | reproduced? |",
+            "|---|---|---|", *tension_rows(m.results_large, seed_means(m.results_large))]
+
+
+def tension_rows(results, A):
+    """The summary rows of the RT, TR and RT45 RULES on results (cfg -> seed -> result) with
+    their seed means A (seed_means)."""
+    by_cfg = {c: list(results[c].values()) for c in CFGS}
+    R = RULE
+    return [f"| {R['rt_along_rings'].says} | main crack {A['rt']['angle_ring_deg']:.0f}° from the ring tangent | "
+            f"{R['rt_along_rings'].verdict(by_cfg)} |",
+            f"| {R['rt_ruptures'].says} | peel share {A['rt']['peel_share']:.2f} | {R['rt_ruptures'].verdict(by_cfg)} |",
+            f"| {R['tr_radial'].says} | {A['tr']['angle_load_deg']:.0f}° to the load (90° = radial), tortuosity "
+            f"{A['tr']['tortuosity']:.2f} (RT {A['rt']['tortuosity']:.2f}) | "
+            f"{R['tr_radial'].verdict(by_cfg)}; {R['tr_smooth'].verdict(by_cfg)} |",
+            f"| {R['tr_peels'].says} | peel share {A['tr']['peel_share']:.2f} "
+            f"({A['tr']['peel_share'] / max(A['rt']['peel_share'], 1e-9):.1f}x RT) | {R['tr_peels'].verdict(by_cfg)} |",
+            f"| {R['rt45_mix'].says} | peel share {A['rt45']['peel_share']:.2f} | {R['rt45_mix'].verdict(by_cfg)} |"]
 
 
 def zigzag_row(observation, measured, default, large):
@@ -1182,14 +1223,25 @@ def row_cells(row):
 
 def observations_side_by_side(ms):
     """The summary table (summary_section) of every lattice, one measured/verdict pair of
-    columns per lattice, rows matched by the observation."""
-    cols = []
-    for m in ms:
-        rows = summary_section(m, seed_means(m.results))[4:]
-        cols.append({row_cells(r)[0]: row_cells(r)[1:] for r in rows})
+    columns per lattice, rows matched by the observation; then the same at the paper size
+    (summary_large_section) if a lattice has those runs."""
+    L = side_by_side_table(ms, [summary_section(m, seed_means(m.results))[4:] for m in ms],
+                           "### The paper's observations per lattice",
+                           f"Means over the seeds {', '.join(map(str, ms[0].seeds))}; verdicts by the rules of `validate.RULES`.")
+    if any(m.results_large for m in ms):
+        L += side_by_side_table(ms, [summary_large_section(m)[5:] for m in ms],
+                                "### The same observations at the paper size (`-var size large`)",
+                                "The notched tension tests at 6 x 3 mm, the same rules (the RT45 zig-zag at the paper "
+                                "size is in the table above).")
+    return L
+
+
+def side_by_side_table(ms, rows, heading, text):
+    """One table of the lattices' summary rows (rows[i]: the rows of ms[i]), matched by the
+    observation: one measured/verdict pair of columns per lattice."""
+    cols = [{row_cells(r)[0]: row_cells(r)[1:] for r in rs} for rs in rows]
     obs = list(dict.fromkeys(o for c in cols for o in c))
-    L = ["### The paper's observations per lattice", "",
-         f"Means over the seeds {', '.join(map(str, ms[0].seeds))}; verdicts by the rules of `validate.RULES`.", "",
+    L = [heading, "", text, "",
          "| observation (Wittel et al.) | " + " | ".join(f"{m.lattice}: measured | {m.lattice}: reproduced?" for m in ms) + " |",
          "|---|" + "---|---|" * len(ms)]
     for o in obs:
@@ -1250,10 +1302,22 @@ def reproduced(m):
     return held, len(rules) + 1
 
 
+def reproduced_large(m):
+    """reproduced() of the notched tension tests at the paper size (their RULES and the RT45
+    sequence there); None without those runs."""
+    if not m.results_large:
+        return None
+    by_cfg = {c: list(m.results_large[c].values()) for c in CFGS}
+    rules = [r for r in RULE.values() if r.runs in by_cfg]
+    held = [r.name for r in rules if r.holds(by_cfg)]
+    held += ["rt45_sequence"] if zigzag_verdict(m.large) == "yes" else []
+    return held, len(rules) + 1
+
+
 def reproduction_count(ms):
     """Which lattice reproduces more of the paper's observations (RULES and the RT45 sequence)."""
     counts = {m.lattice: reproduced(m) for m in ms}
-    L = ["### Which lattice reproduces more", ""]
+    L = ["### Which lattice reproduces more", "", "At the default size (every observation):", ""]
     L += [f"- {lat}: {len(held)} of {n} ({', '.join(held) or 'none'})" for lat, (held, n) in counts.items()]
     if len(ms) > 1:
         best = max(len(h) for h, _ in counts.values())
@@ -1262,6 +1326,10 @@ def reproduction_count(ms):
                    f"The lattices {' and '.join(top)} reproduce as many ({best}).")
               + f" The decks' default lattice is `{deck_lattice()}` (examples/common/lattice.lmp)"
               + ("; by this count it should be changed." if deck_lattice() not in top else ".")]
+    large = {m.lattice: reproduced_large(m) for m in ms if m.results_large}
+    if large:
+        L += ["", "At the paper size (the notched tension tests only, so not the count above; the nail has one size):", ""]
+        L += [f"- {lat}: {len(held)} of {n} ({', '.join(held) or 'none'})" for lat, (held, n) in large.items()]
     return L + [""]
 
 

@@ -68,7 +68,8 @@ def test_default_is_the_paper_lattice_alone(recorded):
     assert set(dirs) == {"paper"}
     assert {_var(args, "lattice") for *_, args in calls} == {"paper"}
     assert sorted(d.name for d, *_ in calls) == sorted(
-        ["moduli", "rt45_inward_s1", "rt45_inward_s1_large", "rt45_s1_large", "rt45_s1", "rt_s1", "tr_s1"])
+        ["moduli", "rt45_inward_s1", "rt45_inward_s1_large", "rt45_s1_large", "rt45_s1", "rt_s1", "tr_s1",
+         "rt_s1_large", "tr_s1_large"])
 
 
 def test_the_decks_p1_of_each_lattice_is_read_from_lattice_lmp(tmp_path, monkeypatch):

@@ -177,6 +177,30 @@ def test_summary_verdicts_come_from_the_rules():
     assert rows[7].endswith("| no: more peeling than RT, but not dominant |")
 
 
+def test_paper_size_summary_and_count_come_from_the_rules():
+    """The paper-size table (summary_large_section) applies the same rules to the paper-size
+    runs alone, and reproduced_large counts them; neither appears without RT, TR and RT45 there."""
+    default = _measured(_tension(5.0, 0.1, tort=1.5), _tension(80.0, 0.7, 85.0, 1.1), _tension(30.0, 0.4))
+    assert default.results_large == {} and validate.summary_large_section(default) == []
+    assert validate.reproduced_large(default) is None
+    bad_rt, rt45 = _tension(20.0, 0.35, tort=1.5), _tension(30.0, 0.95)
+    m = validate.replace(default, tension_large={"rt": {1: bad_rt, 2: bad_rt}}, large={1: rt45, 2: rt45})
+    assert m.results_large == {}                                   # TR not run at the paper size
+    tr = _tension(80.0, 0.7, 85.0, 1.1)
+    m = validate.replace(m, tension_large={"rt": {1: bad_rt, 2: bad_rt}, "tr": {1: tr, 2: tr}})
+    rows = validate.summary_large_section(m)[5:]
+    assert "| RT: crack parallel to the rings | main crack 20° from the ring tangent | no |" in rows
+    assert "| RT: wall rupture dominates | peel share 0.35 | no |" in rows
+    assert "| RT45: mix of rupture and peeling | peel share 0.95 | no |" in rows
+    assert "| TR: fibre debonding (peeling) dominates | peel share 0.70 (2.0x RT) | yes |" in rows
+    # the default-size rows of the notched tests are unchanged by the paper-size runs
+    assert _summary(m)[4:9] == _summary(default)[4:9]
+    held, n = validate.reproduced_large(m)
+    assert n == 7 and held == ["tr_radial", "tr_smooth", "tr_peels", "rt45_sequence"]
+    count = "\n".join(validate.reproduction_count([default, validate.replace(m, lattice="spruce")]))
+    assert "- spruce: 4 of 7 (tr_radial, tr_smooth, tr_peels, rt45_sequence)" in count.split("At the paper size")[1]
+
+
 def test_nail_row_and_discussion_follow_the_nail_rules():
     crush = dict(n_broken=100, n_outside=10, t_share=0.5, anisotropy=1.0)
     tangential = [dict(t_share=0.7, n_outside=50, anisotropy=2.0), dict(t_share=0.8, n_outside=40, anisotropy=2.0)]
@@ -218,16 +242,19 @@ def test_plan_runs_table():
     ex = REPO / "nowhere"
     full = validate.plan_runs(validate.parse_args(["--seeds", "1", "2", "3"]), ex)
     groups = [g for _, g, *_ in full]
-    assert groups[:6] == ["large"] * 3 + ["inward_large"] * 3           # the long runs first
+    # the long runs first: the paper size (TR before RT: TR is the longer)
+    assert groups[:12] == ["tension_large"] * 6 + ["large"] * 3 + ["inward_large"] * 3
+    assert [k for _, g, k, *_ in full if g == "tension_large"] == [("tr", 1), ("tr", 2), ("tr", 3),
+                                                                  ("rt", 1), ("rt", 2), ("rt", 3)]
     count = {g: groups.count(g) for g in validate.GROUPS}
-    assert count == dict(large=3, inward_large=3, inward=3, rt45_p1=6, tension=9, other=5, sweep=28,
-                     sweep_p2=12)
+    assert count == dict(tension_large=6, large=3, inward_large=3, inward=3, rt45_p1=6, tension=9, other=5,
+                         sweep=28, sweep_p2=12)
     assert len({(g, k) for _, g, k, *_ in full}) == len(full)
     # every run has its own arguments, so its own directory
     assert len({args[1:] for *_, args in full}) == len(full)
     short = validate.plan_runs(validate.parse_args(["--seeds", "1", "2", "3", "--skip-calibration", "--skip-large",
                                                     "--skip-moduli", "--skip-nail"]), ex)
-    assert len(full) - len(short) == 46 + 6 + 5                          # --skip-calibration's help: 46 runs
+    assert len(full) - len(short) == 46 + 12 + 5                         # --skip-calibration's help: 46 runs
     assert {g for _, g, *_ in short} == {"inward", "tension"}
 
 
@@ -386,7 +413,7 @@ def test_reuse_only_starts_no_run_and_keeps_the_finished_ones(tmp_path, monkeypa
 
 
 def test_report_head_names_the_runs_it_lacks(tmp_path, monkeypatch):
-    """--reuse-only with one finished run of six: the report's head counts the five others
+    """--reuse-only with one finished run: the report's head counts the others
     by lattice and group; with every run present it says nothing."""
     ex = tmp_path / "examples"
     ex.mkdir()
@@ -399,9 +426,10 @@ def test_report_head_names_the_runs_it_lacks(tmp_path, monkeypatch):
     monkeypatch.setattr(validate, "run", lambda *args: pytest.fail("--reuse-only started a run"))
     plan = validate.plan_runs(a, ex)
     missing = validate.missing_runs(plan, validate.execute(plan, 2))
-    assert missing == {"spruce": {"large": 1, "inward_large": 2, "inward": 2, "tension": 6}}
+    assert missing == {"spruce": {"tension_large": 4, "large": 1, "inward_large": 2, "inward": 2, "tension": 6}}
     text = validate.missing_text(missing)
-    assert "spruce: RT45 at the paper size (1 runs), RT45 at the paper size, rings turned (2 runs)" in text
+    assert ("spruce: RT and TR at the paper size (4 runs), RT45 at the paper size (1 runs), "
+            "RT45 at the paper size, rings turned (2 runs)") in text
     assert validate.missing_text({}) == ""
     assert text in validate.intro_section([1, 2], None, text)
     assert not any("Not finished" in line for line in validate.intro_section([1, 2], None, ""))
