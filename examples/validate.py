@@ -601,10 +601,15 @@ class Measured:
     tension_large: dict = field(default_factory=dict)   # "rt"/"tr" -> seed -> result, paper size
 
     @property
+    def paper_size(self):
+        """cfg -> seed -> result of the configurations run at the paper size."""
+        return {c: rs for c, rs in {**self.tension_large, "rt45": self.large}.items() if rs}
+
+    @property
     def results_large(self):
-        """cfg -> seed -> result at the paper size ({} unless RT, TR and RT45 all ran there)."""
-        r = {**self.tension_large, "rt45": self.large}
-        return r if all(r.get(c) for c in CFGS) else {}
+        """paper_size if RT, TR and RT45 all ran there, else {}."""
+        r = self.paper_size
+        return r if all(c in r for c in CFGS) else {}
 
     @property
     def tag(self):
@@ -622,6 +627,9 @@ def measure(seeds, dirs, lattice="paper"):
     def res(d, cfg, size="default", stem=None):
         return tension_result(d, cfg, size, stem, lattice_tag(lattice))
     results = {c: {s: res(dirs["tension"][(c, s)], c) for s in seeds} for c in CFGS}
+    large = {}                 # RT and TR at the paper size, cfg -> seed -> result
+    for (c, s), d in dirs["tension_large"].items():
+        large.setdefault(c, {})[s] = res(d, c, "large")
     m = Measured(seeds, results,
                  large={s: res(d, "rt45", "large") for s, d in dirs["large"].items()},
                  inward={s: res(d, "rt45", "default", "rt45_inward") for s, d in dirs["inward"].items()},
@@ -629,8 +637,7 @@ def measure(seeds, dirs, lattice="paper"):
                  p45={p1: {s: res(dirs["rt45_p1"][(p1, s)], "rt45") for s in seeds} for p1 in RT45_P1}
                  if dirs["rt45_p1"] else {},
                  sweep=None, moduli=dirs["other"].get("moduli"), nail=None, lattice=lattice,
-                 tension_large={c: {s: res(d, c, "large") for (cc, s), d in dirs["tension_large"].items() if cc == c}
-                                for c in ("rt", "tr") if any(cc == c for cc, _ in dirs["tension_large"])})
+                 tension_large={c: large[c] for c in ("rt", "tr") if c in large})
     if dirs["sweep"] or dirs["sweep_p2"]:
         m.sweep = sweep_results(seeds, {**dirs["sweep"], **dirs["sweep_p2"]}, m.p,
                                 {c: list(results[c].values()) for c in ("rt", "tr")}, res)
@@ -790,7 +797,7 @@ def lattice_sections(m):
     """The sections of one lattice's runs."""
     means = seed_means(m.results)
     return [*moduli_section(m.moduli), *calibration_section(m.sweep, len(m.seeds), m.lattice),
-            *tension_section(m.results, means, m.tag, {**m.tension_large, "rt45": m.large}),
+            *tension_section(m.results, means, m.tag, m.paper_size),
             *wall_family_section(m.results),
             *latewood_text(latewood_groups(m)), *config_sections(m), *nail_section(m.nail, m.seeds, m.tag),
             *summary_section(m, means), *summary_large_section(m), *peak_section(means)]
@@ -898,8 +905,8 @@ def tension_section(results, means, tag="", large=None):
          "| config | peak stress (MPa) | held/pulled end load, rise to the peak | disp. at peak (µm) | ruptures | peels | "
          "peel share | crack angle to load (°) | crack angle to rings (°) | tortuosity |",
          "|---|---|---|---|---|---|---|---|---|---|"]
-    rows = [(c.upper(), results[c]) for c in CFGS] + [(f"{c.upper()}, paper size", (large or {})[c])
-                                                     for c in CFGS if (large or {}).get(c)]
+    large = large or {}
+    rows = [(c.upper(), results[c]) for c in CFGS] + [(f"{c.upper()}, paper size", large[c]) for c in CFGS if c in large]
     for label, by_seed in rows:
         rs = list(by_seed.values())
         L.append(f"| {label} | " + " | ".join(fmt([r.get(k, np.nan) for r in rs], f)
@@ -1296,9 +1303,15 @@ def reproduced(m):
     by_cfg = {c: list(m.results[c].values()) for c in CFGS}
     if m.nail:
         by_cfg["nail"] = list(m.nail["seeds"].values())
+    return rules_held(by_cfg, m.results["rt45"])
+
+
+def rules_held(by_cfg, rt45):
+    """(names of the RULES that hold on by_cfg, number of the rules it has runs for), the
+    RT45 sequence of the runs rt45 (seed -> result) counted as one more rule."""
     rules = [r for r in RULE.values() if r.runs in by_cfg and (not isinstance(r.hi, str) or r.hi in by_cfg)]
     held = [r.name for r in rules if r.holds(by_cfg)]
-    held += ["rt45_sequence"] if zigzag_verdict(m.results["rt45"]) == "yes" else []
+    held += ["rt45_sequence"] if zigzag_verdict(rt45) == "yes" else []
     return held, len(rules) + 1
 
 
@@ -1307,11 +1320,7 @@ def reproduced_large(m):
     sequence there); None without those runs."""
     if not m.results_large:
         return None
-    by_cfg = {c: list(m.results_large[c].values()) for c in CFGS}
-    rules = [r for r in RULE.values() if r.runs in by_cfg]
-    held = [r.name for r in rules if r.holds(by_cfg)]
-    held += ["rt45_sequence"] if zigzag_verdict(m.large) == "yes" else []
-    return held, len(rules) + 1
+    return rules_held({c: list(m.results_large[c].values()) for c in CFGS}, m.large)
 
 
 def reproduction_count(ms):
