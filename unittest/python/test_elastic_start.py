@@ -137,8 +137,13 @@ def grid_frame(nx, ny, seed=3):
 
 def test_nested_dissection_solve_matches_superlu_default():
     """The elastic start's solver (nested dissection order, SuperLU without pivoting,
-    one refinement step) against scipy's spsolve (SuperLU, COLAMD, partial pivoting):
-    the same solution to 1e-10, and a factor with fewer entries than COLAMD's."""
+    one refinement step) against scipy's spsolve (SuperLU, COLAMD, partial pivoting).
+    Both are backward stable: each one's normwise backward error
+    eta = |b - A x| / (|A| |x| + |b|) (max norms) is a small multiple of the unit
+    round-off. Two solutions with backward errors eta1, eta2 then differ by at most
+    kappa (eta1 + eta2) / (1 - kappa eta) relative to |x| (first-order perturbation
+    bound, kappa = the max-norm condition number of A, computed here: ~2.6e9), whatever
+    the CPU's rounding; a factor with fewer entries than COLAMD's."""
     import scipy.sparse.linalg as spla
     from woodspec.elastic_start import spd_solver
     from woodspec.nested_dissection import dof_order, node_order
@@ -151,7 +156,15 @@ def test_nested_dissection_solve_matches_superlu_default():
     assert not solve(np.zeros_like(b)).any()                # no load (no drag): no offset
     A = K[free][:, free].tocsc()
     ref = spla.spsolve(A, b)
-    np.testing.assert_allclose(x, ref, rtol=0, atol=1e-10 * np.abs(ref).max())
+    dense = A.toarray()
+    anorm = np.abs(dense).sum(axis=1).max()
+    kappa = anorm * np.abs(np.linalg.inv(dense)).sum(axis=1).max()
+    eta = [np.abs(b - A @ y).max() / (anorm * np.abs(y).max() + np.abs(b).max()) for y in (x, ref)]
+    eps = np.finfo(float).eps
+    assert max(eta) <= 100 * eps, eta                       # both backward stable
+    bound = kappa * sum(eta) / (1.0 - kappa * max(eta))
+    assert 1e8 < kappa < 1e11 and bound < 1e-4, (kappa, bound)  # a well-posed comparison
+    assert np.abs(x - ref).max() <= bound * np.abs(ref).max(), (np.abs(x - ref).max() / np.abs(ref).max(), bound)
     pos_in_free = np.full(K.shape[0], -1)
     pos_in_free[free] = np.arange(len(free))
     p = pos_in_free[dof_order(order)]
