@@ -2,7 +2,8 @@
 # Install the Debian 12 packages WOODBEAM needs (only those missing).
 set -eu
 PKGS="cmake g++ make git xz-utils ccache libopenmpi-dev openmpi-bin libgtest-dev
-      python3-numpy python3-scipy python3-pytest python3-matplotlib python3-mdanalysis"
+      python3-numpy python3-scipy python3-pytest python3-matplotlib python3-mdanalysis
+      petsc-dev pkg-config"
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -13,6 +13,8 @@
 
 #include "beam_timoshenko.h"
 
+#include <cstdint>
+
 namespace WoodBeam {
 
 // the loading point as every rank sees it: position and quaternion (q0, q1, q2, q3);
@@ -27,6 +29,17 @@ struct GripSum {
   double fx, fy, tz, energy;
 };
 constexpr int GRIP_SUM_DOUBLES = 4;
+
+// a grip's ties as fix beam/grip holds them (for fix beam/load's static solves): the
+// loading point's atom ID, the ties' section, and per local atom its BeamReference as
+// NREF doubles (ref[i], L = 0: not tied); tied lists the local atoms with a tie
+struct GripTies {
+  int64_t lp_tag;
+  BeamSection section;
+  double *const *ref;
+  const int *tied;
+  int ntied;
+};
 
 // reference of the tie node -> loading point from the stress-free geometry;
 // (dx, dy) = x_lp - x_node, quaternions of any norm (as bond_style timoshenko stores it)

@@ -52,6 +52,9 @@ class BondTimoshenko : public Bond {
   double break_check_max() const { return check_max; }
   // break bond n of the neighbor bondlist for good: removed from the atoms' bond lists
   void break_bond(int n);
+  // the beams of this rank's bondlist as the last compute() evaluated them (beam n = bondlist
+  // entry n; a broken beam has zero stiffness): fix beam/load's static solves
+  const WoodBeam::BeamBatch &beams() const { return batch; }
   // global Gershgorin bound of omega_max^2 (needs rmass, radius; I = factor m r^2)
   double omega_max_sq(double inertia_factor);
   int pack_reverse_comm(int, int, double *) override;

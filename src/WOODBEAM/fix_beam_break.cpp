@@ -162,6 +162,13 @@ void FixBeamBreak::pre_force(int /*vflag*/)
   bond->request_break_check(BreakCheckRequest{params, inv_eps.data(), want_max != 0});
 }
 
+BreakCheckRequest FixBeamBreak::criteria()
+{
+  if (thresh_stamp != neighbor->lastcall || (int) inv_eps.size() != neighbor->nbondlist)
+    build_thresholds();
+  return BreakCheckRequest{params, inv_eps.data(), true};
+}
+
 void FixBeamBreak::build_thresholds()
 {
   int **bondlist = neighbor->bondlist;

@@ -49,6 +49,10 @@ class FixBeamBreak : public Fix {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
+  // the criteria and the thresholds of the current bondlist (rebuilt if stale), as the
+  // force loop gets them: fix beam/load evaluates the criticality of its static states
+  WoodBeam::BreakCheckRequest criteria();
+
  protected:
   double m_weibull, eps0;
   int seed;

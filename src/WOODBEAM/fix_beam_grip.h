@@ -42,6 +42,10 @@ class FixBeamGrip : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
   double memory_usage() override;
+  WoodBeam::GripTies ties() const
+  {
+    return WoodBeam::GripTies{(int64_t) lp_tag, section, ref, tied.data(), (int) tied.size()};
+  }
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
   void set_arrays(int) override;

@@ -39,6 +39,24 @@ function(woodbeam_simd_options dir)
   endforeach()
 endfunction()
 
+# PETSc for fix beam/load's static solves (Debian: petsc-dev; pkg-config name PETSc).
+# Sets WOODBEAM_PETSC_FOUND and the imported target PkgConfig::WOODBEAM_PETSC; without it
+# the package builds, and fix beam/load's preload stops with a WOODBEAM: ERROR naming
+# the package to install.
+function(woodbeam_find_petsc)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(WOODBEAM_PETSC QUIET IMPORTED_TARGET GLOBAL PETSc)
+  endif()
+  if(WOODBEAM_PETSC_FOUND)
+    message(STATUS "WOODBEAM: PETSc ${WOODBEAM_PETSC_VERSION} (fix beam/load's static solves)")
+  else()
+    message(WARNING "WOODBEAM: PETSc not found: fix beam/load's static pre-load will stop with an "
+      "ERROR. Install Debian's petsc-dev (apt-get install petsc-dev pkg-config) and configure again")
+  endif()
+  set(WOODBEAM_PETSC_FOUND ${WOODBEAM_PETSC_FOUND} PARENT_SCOPE)
+endfunction()
+
 if(WOODBEAM_VERSION_FUNCTION_ONLY)
   return()
 endif()
@@ -54,3 +72,9 @@ file(GLOB _wb_sources CONFIGURE_DEPENDS ${LAMMPS_SOURCE_DIR}/WOODBEAM/[^.]*.cpp)
 set_property(SOURCE ${_wb_sources} APPEND PROPERTY COMPILE_DEFINITIONS
   WOODBEAM_LAMMPS_VERSION_NUMBER=${_wb_number})
 woodbeam_simd_options(${LAMMPS_SOURCE_DIR}/WOODBEAM)
+woodbeam_find_petsc()
+if(WOODBEAM_PETSC_FOUND)
+  set_property(SOURCE ${LAMMPS_SOURCE_DIR}/WOODBEAM/beam_static_solver.cpp APPEND PROPERTY
+    COMPILE_DEFINITIONS WOODBEAM_HAVE_PETSC)
+  target_link_libraries(lammps PRIVATE PkgConfig::WOODBEAM_PETSC)
+endif()
