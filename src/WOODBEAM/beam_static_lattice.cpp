@@ -64,6 +64,37 @@ void StaticLattice::collect_elements()
   lp_sum.assign(3 * grips.size(), 0.0);
 }
 
+// every free unknown belongs to an element: an atom with none (a lone atom, a node whose
+// walls all broke) is named; a detached fragment of several atoms is found by the
+// solver (the factorisation's null pivots)
+void StaticLattice::check_connected()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  double **f = atom->f, **torque = atom->torque;
+  for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = torque[i][0] = torque[i][1] = torque[i][2] = 0.0;
+  std::vector<double> lp(grips.size(), 0.0), lpall(grips.size());
+  for (const Element &e : elements) {
+    f[e.i][0] += 1.0;
+    if (e.g < 0) f[bond->beams().j[e.n]][0] += 1.0;
+    else lp[e.g] += 1.0;
+  }
+  comm->reverse_comm();
+  if (!grips.empty())
+    MPI_Allreduce(lp.data(), lpall.data(), (int) lp.size(), MPI_DOUBLE, MPI_SUM, world);
+  for (int g = 0; g < (int) grips.size(); g++)
+    if (points[g].local >= 0) f[points[g].local][0] += lpall[g];
+  tagint lone = MAXTAGINT;
+  for (int i = 0; i < nlocal; i++)
+    if ((atom->mask[i] & groupbit) && f[i][0] == 0.0) lone = std::min(lone, atom->tag[i]);
+  tagint first;
+  MPI_Allreduce(&lone, &first, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  for (int i = 0; i < nall; i++) f[i][0] = 0.0;
+  if (first != MAXTAGINT)
+    throw SolverError("the stiffness matrix is singular: atom " + std::to_string((long long) first) +
+                      " of the fix group has no beam and no tie (a part of the specimen not tied "
+                      "to the held and pulled groups)");
+}
+
 // the loading points' state and roles, from their owners
 void StaticLattice::update_points()
 {
@@ -215,6 +246,13 @@ void StaticLattice::assemble(double ds, bool with_forces)
     }
   }
   comm->reverse_comm();
+  // external loads on the owned atoms (the drag of the velocity field), with the forces
+  if (with_forces && !ext.empty())
+    for (int i = 0; i < nlocal; i++) {
+      f[i][0] += ext[3 * i];
+      f[i][1] += ext[3 * i + 1];
+      torque[i][2] += ext[3 * i + 2];
+    }
   if (!grips.empty()) {
     std::vector<double> all(lp_sum.size());
     MPI_Allreduce(lp_sum.data(), all.data(), (int) lp_sum.size(), MPI_DOUBLE, MPI_SUM, world);
@@ -386,6 +424,7 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
   solver.reset(new StaticSolver(world, kind, prefix, options));
   collect_elements();
   update_points();
+  check_connected();
   const double band = p.ctol * p.target;
 
   // the linear field of a unit pull, and the pull at which its criticality meets the target
@@ -449,22 +488,22 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
   out.criticality = c;
 
   // the quasi-static velocity field dq/ds at this state, and the static offset of its drag
-  std::vector<double> us, dd;
+  std::vector<double> us;
   assemble(1.0, false);
   rhs(1.0, b);
   solve(b, us);
   const int nlocal = atom->nlocal, *mask = atom->mask;
   if (p.drag_t > 0.0 || p.drag_r > 0.0) {
+    // the equilibrium under the drag of that field (Newton, from the pre-load's state)
+    ext.assign(3 * (size_t) nlocal, 0.0);
     for (int i = 0; i < nlocal; i++) {
-      const bool in = mask[i] & groupbit;
-      const bool bxy = !in || (mask[i] & (held_bit | pulled_bit));
-      const bool damped = mask[i] & p.drag_bit;
-      b[3 * i] = (!bxy && damped) ? -p.drag_t * p.rate * us[3 * i] : 0.0;
-      b[3 * i + 1] = (!bxy && damped) ? -p.drag_t * p.rate * us[3 * i + 1] : 0.0;
-      b[3 * i + 2] = (in && damped) ? -p.drag_r * p.rate * us[3 * i + 2] : 0.0;
+      if (!(mask[i] & p.drag_bit) || !(mask[i] & groupbit)) continue;
+      ext[3 * i] = -p.drag_t * p.rate * us[3 * i];
+      ext[3 * i + 1] = -p.drag_t * p.rate * us[3 * i + 1];
+      ext[3 * i + 2] = -p.drag_r * p.rate * us[3 * i + 2];
     }
-    solve(b, dd);
-    apply(dd, 1.0);
+    out.newton += newton(0.0, p, res);
+    ext.clear();
   }
   double **v = atom->v, **omega = atom->omega;
   for (int i = 0; i < nlocal; i++) {

@@ -91,11 +91,13 @@ class StaticLattice : protected Pointers {
   std::vector<Point> points;
   std::vector<double> lp_sum;    // per grip: force and torque on its loading point
   std::vector<double> vals;      // COO values, in the pattern's order
+  std::vector<double> ext;       // external loads per owned atom (x, y, z torque), or none
   bool have_pattern = false;
   double mean_length = 1.0;
   int nsolves = 0;
 
   void collect_elements();
+  void check_connected();
   void update_points();
   WoodBeam::BeamInput element_input(const Element &, int64_t dof[6], int bound[6], int pulled[6]) const;
   void assemble(double ds, bool with_forces);

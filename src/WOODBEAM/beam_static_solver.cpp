@@ -244,11 +244,16 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
   check(KSPGetPC(m.ksp, &pc), "KSPGetPC");
   if (m.solver == "cholesky") {
     // a singular stiffness must be reported, not solved: MUMPS' null pivot detection
-    check(PCSetUp(pc), "factorisation");
+    // (ICNTL(24) = 1; PETSc options of the fix may set it otherwise)
     Mat F;
-    check(PCFactorGetMatrix(pc, &F), "PCFactorGetMatrix");
     MatSolverType type;
+    check(PCFactorSetUpMatSolverType(pc), "PCFactorSetUpMatSolverType");
     check(PCFactorGetMatSolverType(pc, &type), "PCFactorGetMatSolverType");
+    check(PCFactorGetMatrix(pc, &F), "PCFactorGetMatrix");
+    PetscBool set = PETSC_FALSE;
+    check(PetscOptionsHasName(nullptr, m.prefix.c_str(), "-mat_mumps_icntl_24", &set), "options");
+    if (std::string(type) == MATSOLVERMUMPS && !set) check(MatMumpsSetIcntl(F, 24, 1), "MUMPS ICNTL(24)");
+    check(PCSetUp(pc), "factorisation");
     if (std::string(type) == MATSOLVERMUMPS) {
       PetscInt npiv = 0;
       check(MatMumpsGetInfog(F, 28, &npiv), "MUMPS INFOG(28)");

@@ -363,8 +363,8 @@ void FixBeamLoad::static_preload()
   have_static_load = 1;
   if (comm->me == 0)
     utils::logmesg(lmp,
-                   "WOODBEAM: fix beam/load {}: static pre-load to {:.6g} (criticality {:.6g}, "
-                   "target {}), load {:.6g}; {} solves, {} Newton iterations, residual {:.3g}; "
+                   "WOODBEAM: fix beam/load {}: static pre-load to {:.15g} (criticality {:.15g}, "
+                   "target {}), load {:.15g}; {} solves, {} Newton iterations, residual {:.3g}; "
                    "pulling on at {}\n",
                    id, r.pull, r.criticality, preload_target, r.load, r.solves, r.newton,
                    r.residual, rate);
