@@ -118,6 +118,11 @@ VARIANTS = {
     "sla_c0.9_v0.1_dt0.0008": dict(elastic(es_target=0.9, vel=0.1), es_breaks=8),
     "sla_c0.9_v0.05_dt0.0008": dict(elastic(es_target=0.9, vel=0.05), es_breaks=8),
     "sla_c0.9_v0.005_dt0.0008": dict(elastic(es_target=0.9, vel=0.005), es_breaks=8, nsteps_max=2000000),
+    # fix beam/load's corotational static pre-load (PETSc) to es_target, then vel (-var protocol static)
+    "static_c0.95_v0.1_dt0.0008": dict(protocol="static", es_target=0.95, vel=0.1, dt=0.0008),
+    "static_c0.9_v0.1_dt0.0008": dict(protocol="static", es_target=0.9, vel=0.1, dt=0.0008),
+    "static_c0.9_v0.05_dt0.0008": dict(protocol="static", es_target=0.9, vel=0.05, dt=0.0008),
+    "static_c0.9_v0.02_dt0.0008": dict(protocol="static", es_target=0.9, vel=0.02, dt=0.0008),
     # TR (and RT45) at the paper size: the deck's defaults there (tension.lmp, size large; the
     # bench decks do not pass size, so they are set here) and the reference at 1/4 of its rate
     "const_v0.04_dt0.0008_ramp75": dict(protocol="constant", vel=0.04, dt=0.0008, t_ramp=75.0, nsteps_max=600000),

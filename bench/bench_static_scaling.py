@@ -243,6 +243,24 @@ def parse_run(text, timefiles):
     return r
 
 
+def variant_name(variant, args):
+    """The row's variant: the solver variant, +TAG of another BLAS, +tN of N threads per rank."""
+    name = variant
+    if args.blas_dir:
+        name += "+" + (args.blas_tag or Path(args.blas_dir).name)
+    if args.threads != 1:
+        name += f"+t{args.threads}"
+    return name
+
+
+def run_env(args):
+    env = common.mpi_env()
+    env.update(OMP_NUM_THREADS=str(args.threads), OPENBLAS_NUM_THREADS=str(args.threads))
+    if args.blas_dir:      # another BLAS/LAPACK (e.g. OpenBLAS unpacked with dpkg -x), ahead of the system's
+        env["LD_LIBRARY_PATH"] = args.blas_dir + ":" + env.get("LD_LIBRARY_PATH", "")
+    return env
+
+
 def run_one(stem, ranks, variant, with_load, args):
     solver, opts = VARIANTS[variant]
     load = LOAD_LINE
@@ -254,7 +272,7 @@ def run_one(stem, ranks, variant, with_load, args):
         "@THERMO@", THERMO_LOAD if with_load else "thermo_style custom step pe")
     rundir = CACHE / "runs"
     rundir.mkdir(parents=True, exist_ok=True)
-    tag = f"{stem.name}_np{ranks}_{variant if with_load else 'base'}"
+    tag = f"{stem.name}_np{ranks}_{variant_name(variant, args) if with_load else 'base'}"
     inp = rundir / f"{tag}.lmp"
     inp.write_text(deck)
     timef = rundir / f"{tag}.time"
@@ -263,14 +281,18 @@ def run_one(stem, ranks, variant, with_load, args):
     lmp = common.find_lmp()
     lmp_cmd = ["sh", "-c", f'exec /usr/bin/time -v -o {timef}.${{OMPI_COMM_WORLD_RANK:-0}} "$0" "$@"',
                lmp, "-in", str(inp), "-var", "spec", str(stem), "-log", "none"]
-    cmd = ["nice", "-n", "10", "mpirun", "-np", str(ranks), "--bind-to", "none"] + lmp_cmd
-    env = common.mpi_env()
+    cmd = ["nice", "-n", "10", "mpirun", "-np", str(ranks), "--bind-to", "none"]
+    for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "LD_LIBRARY_PATH"):
+        cmd += ["-x", k]
+    cmd += lmp_cmd
+    env = run_env(args)
     out = rundir / f"{tag}.out"
     load0 = os.getloadavg()
     rc, wall, peak, killed = run_watched(cmd, rundir, env, out, args.timeout, args.max_total_gb * 2**30)
     text = out.read_text()
     r = parse_run(text, [Path(f"{timef}.{k}") for k in range(ranks)])
-    r.update(rc=rc, wall_s=wall, peak_total_rss_mb=peak / 2**20, loadavg_start=load0,
+    r.update(rc=rc, wall_s=wall, env={k: env.get(k) for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS",
+                                                              "LD_LIBRARY_PATH")}, peak_total_rss_mb=peak / 2**20, loadavg_start=load0,
              loadavg_end=os.getloadavg(), command=" ".join(cmd), deck=str(inp), stdout=str(out))
     if killed:
         r["killed"] = killed
@@ -288,7 +310,6 @@ def load_results():
 
 def save_results(res):
     res["machine"] = common.machine_info()
-    res["machine"]["env"] = {k: common.mpi_env().get(k) for k in ("OMP_NUM_THREADS",)}
     res["machine"]["blas"] = os.path.realpath("/lib/x86_64-linux-gnu/libblas.so.3")
     res["fits"] = fits(res["rows"])
     OUT_JSON.parent.mkdir(parents=True, exist_ok=True)
@@ -397,6 +418,9 @@ def main():
     ap.add_argument("--reuse", action="store_true", help="skip configurations already in the JSON")
     ap.add_argument("--gen-only", action="store_true", help="only generate the specimens")
     ap.add_argument("--plot-only", action="store_true", help="only redo the fits, plot and table")
+    ap.add_argument("--blas-dir", help="directory with another libblas.so.3/liblapack.so.3 (LD_LIBRARY_PATH)")
+    ap.add_argument("--blas-tag", help="name of that BLAS in the variant (default: the directory's name)")
+    ap.add_argument("--threads", type=int, default=1, help="OMP/OpenBLAS threads per rank (default 1)")
     ap.add_argument("--timeout", type=float, default=900.0, help="s per run (default 900)")
     ap.add_argument("--max-total-gb", type=float, default=20.0,
                     help="kill a run whose processes together exceed this RSS (default 20)")
@@ -419,7 +443,8 @@ def main():
         stem, info = specs[n]
         for ranks in args.ranks:
             for variant in args.variants:
-                key = (info["nodes"], ranks, variant)
+                vname = variant_name(variant, args)
+                key = (info["nodes"], ranks, vname)
                 if args.reuse and any((r["nodes"], r["ranks"], r["variant"]) == key for r in res["rows"]):
                     log(f"reuse {key}")
                     continue
@@ -435,13 +460,15 @@ def main():
                         break
                 row = dict(size_target=n, nodes=info["nodes"], atoms=info["atoms"], bonds=info["bonds"],
                            length_mm=info["length_mm"], width_mm=info["width_mm"],
-                           notch_depth_mm=info["notch_depth_mm"], ranks=ranks, variant=variant,
+                           notch_depth_mm=info["notch_depth_mm"], ranks=ranks, variant=vname,
                            solver=VARIANTS[variant][0], petsc=VARIANTS[variant][1],
                            cpu_model=common.machine_info().get("cpu_model"), git=common._git_head(),
                            liblammps_sha256_12=common._SNAP.get("liblammps_sha"),
                            date=time.strftime("%Y-%m-%d %H:%M:%S"), repeat=args.repeat,
                            command=best["command"], base_command=base["command"],
-                           specimen=str(stem) + ".data")
+                           specimen=str(stem) + ".data", env=best.get("env"),
+                           blas=os.path.realpath(Path(args.blas_dir) / "libblas.so.3") if args.blas_dir
+                           else os.path.realpath("/lib/x86_64-linux-gnu/libblas.so.3"))
                 if best.get("rc") != 0 or "solves" not in best:
                     row["failed"] = best.get("killed") or f"rc {best.get('rc')}"
                     row["messages"] = best.get("messages")
