@@ -39,6 +39,7 @@ struct GripTies {
   double *const *ref;
   const int *tied;
   int ntied;
+  int hold;    // 1: the grip zeroes its loading point's force itself (keyword hold yes)
 };
 
 // reference of the tie node -> loading point from the stress-free geometry;

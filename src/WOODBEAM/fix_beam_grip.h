@@ -44,7 +44,7 @@ class FixBeamGrip : public Fix {
   double memory_usage() override;
   WoodBeam::GripTies ties() const
   {
-    return WoodBeam::GripTies{(int64_t) lp_tag, section, ref, tied.data(), (int) tied.size()};
+    return WoodBeam::GripTies{(int64_t) lp_tag, section, ref, tied.data(), (int) tied.size(), hold};
   }
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;

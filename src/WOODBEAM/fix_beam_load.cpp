@@ -173,7 +173,16 @@ void FixBeamLoad::init()
     if (after)
       error->all(FLERR, "Fix beam/grip {} must be defined before fix beam/load {} (this fix reads "
                         "the load the ties put on its groups)", fix->id, id);
-    grips.push_back(dynamic_cast<FixBeamGrip *>(fix));
+    auto *grip = dynamic_cast<FixBeamGrip *>(fix);
+    const WoodBeam::GripTies t = grip->ties();
+    const int ilp = atom->map((tagint) t.lp_tag);
+    int mine = (t.hold && ilp >= 0 && ilp < atom->nlocal &&
+                (atom->mask[ilp] & (held_bit | pulled_bit))) ? 1 : 0, any;
+    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any)
+      error->all(FLERR, "Fix beam/grip {} has hold yes on a loading point of fix beam/load {}: use "
+                        "hold no (this fix holds and pulls its groups and reads their load)", fix->id, id);
+    grips.push_back(grip);
   }
   if (preload_target > 0.0 && phase == PHASE_NEW) {
     if (!bond) error->all(FLERR, "Fix beam/load preload requires bond style timoshenko");
