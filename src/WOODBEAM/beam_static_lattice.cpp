@@ -137,15 +137,15 @@ BeamInput StaticLattice::element_input(const Element &e, int64_t dof[6], int bou
   double **x = atom->x, **quat = atom->quat;
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
-  auto roles = [&](int a, int off) {
+  auto roles = [&](int a, int o) {
     const int m = mask[a];
     const bool in = m & groupbit;
     const bool bxy = !in || (m & (held_bit | pulled_bit));
-    for (int k = 0; k < 3; k++) dof[off + k] = 3 * (int64_t) (tag[a] - 1) + k;
-    bound[off] = bound[off + 1] = bxy ? 1 : 0;
-    bound[off + 2] = in ? 0 : 1;
-    pulled[off] = (in && (m & pulled_bit)) ? 1 : 0;
-    pulled[off + 1] = pulled[off + 2] = 0;
+    for (int k = 0; k < 3; k++) dof[o + k] = 3 * (int64_t) (tag[a] - 1) + k;
+    bound[o] = bound[o + 1] = bxy ? 1 : 0;
+    bound[o + 2] = in ? 0 : 1;
+    pulled[o] = (in && (m & pulled_bit)) ? 1 : 0;
+    pulled[o + 1] = pulled[o + 2] = 0;
   };
   roles(e.i, 0);
   double zi[3], zj[3];
@@ -155,9 +155,11 @@ BeamInput StaticLattice::element_input(const Element &e, int64_t dof[6], int bou
     const int j = b.j[e.n];
     roles(j, 3);
     node_rotation(quat[j], zj);
+    // a beam turned off for a probe contributes nothing (its entries stay in the pattern)
+    const double on = off[e.n] ? 0.0 : 1.0;
     return BeamInput{x[j][0] - x[e.i][0], x[j][1] - x[e.i][1], zi[0], zi[1], zi[2], zj[0], zj[1], zj[2],
-                     b.ric[e.n], b.ris[e.n], b.rjc[e.n], b.rjs[e.n], b.L[e.n], b.ka[e.n], b.kb[e.n],
-                     b.kc[e.n]};
+                     b.ric[e.n], b.ris[e.n], b.rjc[e.n], b.rjs[e.n], b.L[e.n], on * b.ka[e.n], on * b.kb[e.n],
+                     on * b.kc[e.n]};
   }
   const Point &p = points[e.g];
   for (int k = 0; k < 3; k++) dof[3 + k] = 3 * (p.tag - 1) + k;
@@ -348,7 +350,7 @@ double StaticLattice::criticality()
   double cmax = 0.0;
   for (int n = 0; n < b.size(); n++) {
     const double ie = req.inv_eps[n];
-    if (ie == 0.0 || (b.ka[n] == 0.0 && b.kb[n] == 0.0)) continue;
+    if (ie == 0.0 || (b.ka[n] == 0.0 && b.kb[n] == 0.0) || off[n]) continue;
     const int i = b.i[n], j = b.j[n];
     double zi[3], zj[3];
     node_rotation(quat[i], zi);
@@ -417,6 +419,113 @@ int StaticLattice::newton(double ds, const StaticPreload &p, double &res)
 
 /* ---------------------------------------------------------------------- */
 
+// the tangent field dq/ds of the current state (a unit pull, no load)
+void StaticLattice::tangent_field(std::vector<double> &u)
+{
+  std::vector<double> b;
+  assemble(1.0, false);
+  rhs(1.0, b);
+  solve(b, u);
+}
+
+/* ----------------------------------------------------------------------
+   from the current equilibrium at the pull s_now: the pull at which the
+   criticality lies in [lo, hi] (aiming at goal), first on the tangent field
+   (no solve per trial), then by secant (Illinois) steps on the Newton-solved
+   equilibrium, each continued from the last; false if not found
+------------------------------------------------------------------------- */
+
+bool StaticLattice::search(double goal, double lo, double hi, const StaticPreload &p, double &s_now,
+                           double &c, StaticPreloadResult &out)
+{
+  std::vector<double> q0, u, trial;
+  get_state(q0);
+  tangent_field(u);
+  const double s0 = s_now, c0 = criticality();
+  double slo = s0, clo = c0, shi = -1.0, chi = 0.0;
+  int side = 0;
+  // not bracketed yet: the secant through the previous trial (sp, cp) and this one (c grows
+  // about linearly with the pull; the step at most 4x the last); then Illinois in the bracket
+  double sp = s0, cp = clo;
+  auto next = [&](double s, double cs) {
+    if (cs < goal) {
+      if (side < 0 && shi >= 0.0) chi = 0.5 * (chi + goal);
+      slo = s, clo = cs, side = -1;
+    } else {
+      if (side > 0) clo = 0.5 * (clo + goal);
+      shi = s, chi = cs, side = 1;
+    }
+    double s_new;
+    if (shi >= 0.0 && side != 0 && slo < shi) {
+      s_new = slo + (goal - clo) * (shi - slo) / (chi - clo);
+    } else {
+      const double ds = s - sp;
+      const double step = cs > cp ? ds * (goal - cs) / (cs - cp) : 2.0 * ds;
+      s_new = s + std::max(std::min(step, 4.0 * std::fabs(ds)), -4.0 * std::fabs(ds));
+    }
+    sp = s, cp = cs;
+    return s_new;
+  };
+  // on the tangent field: from the current state along u, to a quarter of the band
+  const double band = 0.25 * std::min(goal - lo, hi - goal);
+  double s = s0 + (s0 > 0.0 ? 0.1 * s0 : 1.0);
+  auto linear = [&](double st) {
+    trial = q0;
+    for (size_t k = 0; k < trial.size(); k++) trial[k] += (st - s0) * u[k];
+    set_state(trial);
+    return criticality();
+  };
+  for (int k = 0; k < 200; k++) {
+    c = linear(s);
+    if (std::fabs(c - goal) <= band) break;
+    s = next(s, c);
+  }
+  // the equilibrium there (the tangent field's state is the predictor)
+  double res = 0.0;
+  out.newton += newton(0.0, p, res);
+  s_now = s;
+  // the bracket of the equilibrium: from the segment's start (its criticality c0)
+  slo = s0, clo = c0, shi = -1.0, chi = 0.0, side = 0, sp = s0, cp = c0;
+  for (int k = 0; k < 30; k++) {
+    c = criticality();
+    if (c >= lo && c <= hi) return true;
+    const double s_new = next(s_now, c);
+    out.newton += newton(s_new - s_now, p, res);
+    s_now = s_new;
+  }
+  c = criticality();
+  return c >= lo && c <= hi;
+}
+
+// the beams that meet a criterion in the current state (this rank's bondlist), as the
+// force loop would find them: break_mechanism() on fix beam/break's criteria
+std::vector<BreakCandidate> StaticLattice::candidates()
+{
+  std::vector<BreakCandidate> out;
+  const BreakCheckRequest req = brk->criteria();
+  const BeamBatch &b = bond->beams();
+  double **x = atom->x, **quat = atom->quat;
+  for (int n = 0; n < b.size(); n++) {
+    const double ie = req.inv_eps[n];
+    if (ie == 0.0 || (b.ka[n] == 0.0 && b.kb[n] == 0.0) || off[n]) continue;
+    const int i = b.i[n], j = b.j[n];
+    double zi[3], zj[3];
+    node_rotation(quat[i], zi);
+    node_rotation(quat[j], zj);
+    const BeamInput in{x[j][0] - x[i][0], x[j][1] - x[i][1], zi[0], zi[1], zi[2], zj[0], zj[1], zj[2],
+                       b.ric[n], b.ris[n], b.rjc[n], b.rjs[n], b.L[n], b.ka[n], b.kb[n], b.kc[n]};
+    const BeamState st = beam_kernel_any(in);
+    const double pull = req.params.peel ? peel_measure(st.Nl, in.dx, in.dy, req.params.tx, req.params.ty) : 0.0;
+    const BreakMechanism mech = break_mechanism(st.strain, st.phi_i, st.phi_j, pull, ie, req.params);
+    if (mech == BREAK_NONE) continue;
+    const double measure = break_measure(mech, st.strain, st.phi_i, st.phi_j, pull, ie, req.params);
+    out.push_back(BreakCandidate{n, i, j, mech, st.strain, st.phi_i, st.phi_j, st.N, pull, measure, st.energy});
+  }
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+
 StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::string &kind,
                                            const std::string &prefix, const std::string &options)
 {
@@ -425,15 +534,11 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
   collect_elements();
   update_points();
   check_connected();
-  const double band = p.ctol * p.target;
-
-  // the linear field of a unit pull, and the pull at which its criticality meets the target
-  std::vector<double> q0, u1, b, trial;
-  get_state(q0);
-  assemble(1.0, false);
-  rhs(1.0, b);
-  solve(b, u1);
+  off.assign(bond->beams().size(), 0);
+  // the first solve uses every option given: the rest are misspelt or unknown
   {
+    std::vector<double> u;
+    tangent_field(u);
     const std::vector<std::string> left = solver->unused_options();
     if (!left.empty()) {
       std::string names;
@@ -441,57 +546,69 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
       throw SolverError("unknown or unused PETSc option(s):" + names);
     }
   }
-  auto linear = [&](double s) {
-    trial = q0;
-    for (size_t k = 0; k < trial.size(); k++) trial[k] += s * u1[k];
-    set_state(trial);
-    return criticality();
-  };
-  double slo = 0.0, clo = 0.0, shi = -1.0, chi = 0.0, s = 1.0, c = 0.0;
-  int side = 0;
-  // the secant (Illinois) update of the pull towards the target from a bracket
-  auto next = [&](double s_now, double c_now) {
-    if (c_now < p.target) {
-      if (side < 0 && shi >= 0.0) chi = 0.5 * (chi + p.target);
-      slo = s_now, clo = c_now, side = -1;
-    } else {
-      if (side > 0) clo = 0.5 * (clo + p.target);
-      shi = s_now, chi = c_now, side = 1;
+  const double band = p.ctol * p.target;
+  double s_now = 0.0, c = 0.0;
+  // the start of the current lattice's segment: the unloaded state or the last static break
+  std::vector<double> q_seg, q_probe, q_solved;
+  double s_seg = 0.0;
+  get_state(q_seg);
+  bool to_target = p.breaks == 0;
+  while (!to_target) {
+    // the next break: the criticality in [1, 1 + btol]
+    if (!search(1.0 + 0.5 * p.btol, 1.0, 1.0 + p.btol, p, s_now, c, out)) {
+      to_target = true;    // none found: to the target from the segment's start
+      break;
     }
-    if (shi < 0.0) return c_now > 0.0 ? s_now * p.target / c_now : 2.0 * s_now;
-    return slo + (p.target - clo) * (shi - slo) / (chi - clo);
-  };
-  for (int k = 0; k < 200; k++) {
-    c = linear(s);
-    if (std::fabs(c - p.target) <= 0.25 * band) break;
-    s = next(s, c);
+    std::vector<BreakCandidate> cand = candidates();
+    int mine = (int) cand.size(), nall = 0;
+    MPI_Allreduce(&mine, &nall, 1, MPI_INT, MPI_SUM, world);
+    // the lattice without them at the same pull
+    get_state(q_probe);
+    for (const auto &bc : cand) off[bc.bond] = 1;
+    double res = 0.0, cn = 0.0;
+    bool solved = true;
+    try {
+      out.newton += newton(0.0, p, res);
+      cn = criticality();
+    } catch (SolverError &) {
+      solved = false;    // e.g. a fragment cut off: not isolated
+    }
+    for (const auto &bc : cand) off[bc.bond] = 0;
+    if (!solved || cn >= p.isolated) {
+      out.avalanche = 1;
+      to_target = true;
+      break;
+    }
+    // isolated: broken for real, in the state that meets the criterion
+    get_state(q_solved);
+    set_state(q_probe);
+    brk->break_beams(cand);
+    set_state(q_solved);
+    out.static_breaks++;
+    out.walls_broken += nall;
+    get_state(q_seg);
+    s_seg = s_now;
+    c = cn;
+    if (out.static_breaks == p.breaks) break;    // pull on from this static state
   }
-  // Newton from the linear field's state (the predictor), then secant steps in s
-  // on the equilibrium, each continued from the last
+  if (to_target) {
+    // the pre-load to the target in the lattice of the segment (no static break of it)
+    set_state(q_seg);
+    s_now = s_seg;
+    if (!search(p.target, p.target - band, p.target + band, p, s_now, c, out))
+      throw SolverError("the pre-load did not reach the criticality " + std::to_string(p.target) +
+                        " within ctol (last " + std::to_string(c) + ")");
+  }
   double res = 0.0;
-  out.newton += newton(0.0, p, res);
-  double s_now = s;
-  slo = 0.0, clo = 0.0, shi = -1.0, chi = 0.0, side = 0;
-  for (int k = 0; k < 30; k++) {
-    c = criticality();
-    if (std::fabs(c - p.target) <= band) break;
-    const double s_new = next(s_now, c);
-    out.newton += newton(s_new - s_now, p, res);
-    s_now = s_new;
-  }
-  if (std::fabs(c - p.target) > band)
-    throw SolverError("the pre-load did not reach the criticality " + std::to_string(p.target) +
-                      " within ctol (last " + std::to_string(c) + ")");
   assemble(0.0, true);
   out.residual = residual(out.load, out.load_held);
   out.pull = s_now;
   out.criticality = c;
+  (void) res;
 
   // the quasi-static velocity field dq/ds at this state, and the static offset of its drag
   std::vector<double> us;
-  assemble(1.0, false);
-  rhs(1.0, b);
-  solve(b, us);
+  tangent_field(us);
   const int nlocal = atom->nlocal, *mask = atom->mask;
   if (p.drag_t > 0.0 || p.drag_r > 0.0) {
     // the equilibrium under the drag of that field (Newton, from the pre-load's state)
@@ -502,7 +619,8 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
       ext[3 * i + 1] = -p.drag_t * p.rate * us[3 * i + 1];
       ext[3 * i + 2] = -p.drag_r * p.rate * us[3 * i + 2];
     }
-    out.newton += newton(0.0, p, res);
+    double rdrag = 0.0;
+    out.newton += newton(0.0, p, rdrag);
     ext.clear();
   }
   double **v = atom->v, **omega = atom->omega;

@@ -25,6 +25,7 @@
 #ifndef WOODBEAM_BEAM_STATIC_LATTICE_H
 #define WOODBEAM_BEAM_STATIC_LATTICE_H
 
+#include "beam_break_check.h"
 #include "beam_kernel.h"
 #include "pointers.h"
 
@@ -45,6 +46,11 @@ struct StaticPreload {
   int drag_bit = 0;
   double newton_tol = 1e-9;
   int newton_max = 25;
+  // sequentially linear isolated breaks: at most breaks static breaks, each found at a
+  // criticality in [1, 1 + btol] and broken statically when the lattice solved without
+  // its walls stays below isolated (else the pre-load goes to target before that break)
+  int breaks = 0;
+  double btol = 0.002, isolated = 0.8;
 };
 
 struct StaticPreloadResult {
@@ -53,6 +59,9 @@ struct StaticPreloadResult {
   double load = 0.0, load_held = 0.0;    // x reactions: on the pulled group (tension > 0), the held one
   double residual = 0.0;       // of the last Newton iteration (relative, see above)
   int solves = 0, newton = 0;  // linear solves, Newton iterations
+  int static_breaks = 0;       // breaks made statically (each may break several walls)
+  int walls_broken = 0;        // walls they broke
+  int avalanche = 0;           // 1: a break was not isolated (the pre-load stopped before it)
 };
 
 }    // namespace WoodBeam
@@ -92,6 +101,7 @@ class StaticLattice : protected Pointers {
   std::vector<double> lp_sum;    // per grip: force and torque on its loading point
   std::vector<double> vals;      // COO values, in the pattern's order
   std::vector<double> ext;       // external loads per owned atom (x, y, z torque), or none
+  std::vector<char> off;         // per batch beam: 1 = turned off for a probe
   bool have_pattern = false;
   double mean_length = 1.0;
   int nsolves = 0;
@@ -109,6 +119,10 @@ class StaticLattice : protected Pointers {
   double criticality();
   double residual(double &load, double &load_held) const;
   int newton(double ds, const WoodBeam::StaticPreload &, double &res);
+  void tangent_field(std::vector<double> &u);
+  bool search(double goal, double lo, double hi, const WoodBeam::StaticPreload &, double &s_now,
+              double &c, WoodBeam::StaticPreloadResult &);
+  std::vector<WoodBeam::BreakCandidate> candidates();
 };
 
 }    // namespace LAMMPS_NS

@@ -191,10 +191,8 @@ void FixBeamBreak::post_force(int /*vflag*/)
   if (!due) return;
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
-  double local[3] = {0.0, 0.0, 0.0};    // ruptures, peels, energy (counted once per beam)
   // the beams the force loop found breaking, with its decision of the mechanism
   const std::vector<BreakCandidate> &cand = bond->break_candidates();
-  const int ncand = (int) cand.size();
   if (want_max) {
     crit_local = bond->break_check_max();
     crit_stale = 1;
@@ -207,6 +205,15 @@ void FixBeamBreak::post_force(int /*vflag*/)
     refresh_local();
     return;
   }
+  break_beams(cand);
+}
+
+void FixBeamBreak::break_beams(const std::vector<BreakCandidate> &cand)
+{
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  const int ncand = (int) cand.size();
+  double local[3] = {0.0, 0.0, 0.0};    // ruptures, peels, energy (counted once per beam)
   for (const BreakCandidate &c : cand) {
     // with newton_bond off a beam between two ranks is broken by both: record it once
     if (newton_bond || c.i1 < nlocal) {

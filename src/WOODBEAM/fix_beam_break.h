@@ -52,6 +52,10 @@ class FixBeamBreak : public Fix {
   // the criteria and the thresholds of the current bondlist (rebuilt if stale), as the
   // force loop gets them: fix beam/load evaluates the criticality of its static states
   WoodBeam::BreakCheckRequest criteria();
+  // break these beams of this rank's bondlist now (recorded, counted, out of the bond
+  // lists), as the force loop's candidates are broken: fix beam/load's static breaks,
+  // decided by break_mechanism() on the criteria() (collective: every rank calls it)
+  void break_beams(const std::vector<WoodBeam::BreakCandidate> &);
 
  protected:
   double m_weibull, eps0;

@@ -35,7 +35,8 @@ static constexpr int NRESTART = 9;
 FixBeamLoad::FixBeamLoad(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rate(0.0), t_ramp(0.0), preload_target(0.0), ctol(0.01), drag_t(0.0),
     drag_r(0.0), drag_bit(0), halt_frac(0.25), halt_count(4), halt_every(500),
-    solver_kind("cholesky"), newton_tol(1e-9), newton_max(25), brk(nullptr), bond(nullptr),
+    solver_kind("cholesky"), newton_tol(1e-9), newton_max(25), nbreaks(0), btol(0.002),
+    isolated(0.8), brk(nullptr), bond(nullptr),
     phase(PHASE_NEW), s_pre(0.0), step_start(0), xh0(0.0), xp0(0.0), peak(0.0), nlow(0),
     nsolves(0.0), nnewton(0.0), load(0.0), load_held(0.0), disp(0.0), have_static_load(0),
     crit_static(0.0)
@@ -74,6 +75,22 @@ FixBeamLoad::FixBeamLoad(LAMMPS *lmp, int narg, char **arg) :
       if (!(preload_target > 0.0 && preload_target < 1.0))
         error->all(FLERR, "Fix beam/load: preload must be a criticality in (0, 1), got {}",
                    arg[iarg + 1]);
+      iarg += 2;
+    } else if (kw == "breaks") {
+      need(1);
+      nbreaks = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (nbreaks < 0) error->all(FLERR, "Fix beam/load: breaks must be >= 0, got {}", nbreaks);
+      iarg += 2;
+    } else if (kw == "isolated") {
+      need(1);
+      isolated = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(isolated > 0.0 && isolated <= 1.0))
+        error->all(FLERR, "Fix beam/load: isolated must be a criticality in (0, 1]");
+      iarg += 2;
+    } else if (kw == "btol") {
+      need(1);
+      btol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(btol > 0.0 && btol < 0.1)) error->all(FLERR, "Fix beam/load: btol must be in (0, 0.1)");
       iarg += 2;
     } else if (kw == "ctol") {
       need(1);
@@ -354,6 +371,9 @@ void FixBeamLoad::static_preload()
   p.drag_bit = drag_bit;
   p.newton_tol = newton_tol;
   p.newton_max = newton_max;
+  p.breaks = nbreaks;
+  p.btol = btol;
+  p.isolated = isolated;
   StaticLattice lattice(lmp, groupbit, held_bit, pulled_bit, bond, brk, grips);
   // PETSc options of this fix: -<fix-ID>_ksp_type ... (keyword petsc without the prefix)
   const std::string prefix = std::string(id) + "_";
@@ -370,6 +390,10 @@ void FixBeamLoad::static_preload()
   nsolves += r.solves;
   nnewton += r.newton;
   have_static_load = 1;
+  if (comm->me == 0 && nbreaks > 0)
+    utils::logmesg(lmp, "WOODBEAM: fix beam/load {}: {} static breaks ({} walls){}\n", id,
+                   r.static_breaks, r.walls_broken,
+                   r.avalanche ? "; the next break was not isolated: pre-loaded before it" : "");
   if (comm->me == 0)
     utils::logmesg(lmp,
                    "WOODBEAM: fix beam/load {}: static pre-load to {:.15g} (criticality {:.15g}, "

@@ -56,6 +56,8 @@ class FixBeamLoad : public Fix {
   std::string solver_kind, petsc_options;
   double newton_tol;
   int newton_max;
+  int nbreaks;             // sequentially linear static breaks (keywords breaks, btol, isolated)
+  double btol, isolated;
 
   class FixBeamBreak *brk;
   class BondTimoshenko *bond;

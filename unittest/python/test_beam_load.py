@@ -210,3 +210,46 @@ def test_bad_input_is_an_error(root, line, message):
     name = "bad_" + re.sub(r"\W+", "_", message)[:40]
     out, _ = run(root, name, HEAD + line + "\nrun 0\n", ok=False)
     assert "ERROR" in out and message in out, out[-2000:]
+
+
+@pytest.fixture(scope="module")
+def rt_default(tmp_path_factory):
+    r = tmp_path_factory.mktemp("beam_load_rt")
+    subprocess.run(["/usr/bin/python3", str(REPO / "tools" / "woodspec_cli.py"), "rt", "--size", "default",
+                    "--lattice", "paper", "--grips", "fix", "-o", "small.data"], cwd=r, check=True,
+                   capture_output=True)
+    subprocess.run(["/usr/bin/python3", str(REPO / "examples" / "common" / "spec_vars.py"), "small.json",
+                    "small.vars"], cwd=r, check=True)
+    return r
+
+
+def test_sequentially_linear_breaks_are_isolated_static_breaks(rt_default):
+    """The default RT specimen, seed 42: one isolated early break. It is broken statically
+    (by fix beam/break, recorded at the pre-load's step, the wall out of the bonds), in the
+    state that meets the criterion (its rupture measure >= 1 or its pull over the peel
+    threshold); the pre-load then goes on to the target in the damaged lattice, whose
+    state is the equilibrium (LAMMPS' own forces < 1e-8 of the load), and without breaks
+    the same seed pre-loads the intact lattice to a smaller pull."""
+    # the walls of the grips' cells do not break (as in examples/common/tension.lmp)
+    gauge = "region gauge block $(0.15*v_length_um) $(0.85*v_length_um) INF INF INF INF\n" \
+        "group gauge region gauge\ngroup breakable intersect lattice gauge\nfix brk breakable"
+    head = HEAD.replace(" damp 10 10 lattice", "").replace("4711", "42").replace("fix brk lattice", gauge)
+    fix = "fix load all beam/load held left pulled right rate 0.1 preload 0.95"
+    tail = THERMO + "run 0\nrun 0\nwrite_dump lattice custom forces.dump id fx fy tqz modify sort id\n" \
+        "write_dump all local broken.dump f_brk[*]\n"
+    out, d = run(rt_default, "sla", head + fix + " breaks 8\n" + tail)
+    m = re.search(r"(\d+) static breaks \((\d+) walls\)", out)
+    assert m and int(m[1]) == 1 and int(m[2]) == 1, out[-3000:]
+    pre = preload_line(out)
+    t = thermo(out)
+    assert t[0][7] + t[0][8] == 1 and t[0][0] == 0            # one wall broken, at step 0
+    ev = np.loadtxt(d / "broken.dump", skiprows=9, ndmin=2)
+    assert len(ev) == 1 and ev[0][0] == 0                     # recorded at step 0
+    mech, eps_d, measure = ev[0][4], ev[0][10], ev[0][11]
+    area = float(re.search(r"peel_area equal (\S+)", (rt_default / "small.vars").read_text())[1])
+    assert (mech == 1 and measure >= 1.0) or (mech == 2 and measure >= 5.0e3 * area * eps_d / 0.0055), ev
+    f = read_dump(d / "forces.dump", last=True)
+    fmax = np.abs(np.column_stack([f.column("fx"), f.column("fy")])).max()
+    assert fmax <= 1e-8 * pre["load"], (fmax, pre["load"])
+    out0, _ = run(rt_default, "sla_none", head + fix + "\n" + tail)
+    assert "static breaks" not in out0 and preload_line(out0)["pull"] < pre["pull"]

@@ -4,6 +4,8 @@ into a clean copy of the LAMMPS source this build uses and lists the package; LA
 configured with -D PKG_WOODBEAM=on -D PKG_PLUGIN=on and nothing else (cmake/build_in_tree.sh,
 cached in the build's cache, redone when the WOODBEAM sources change). A plain LAMMPS (BPM,
 PLUGIN) from the same copy loads build/woodbeamplugin.so.
+The deck of doc/howto_own_specimen.md (fix beam/load's static pre-load through PETSc) runs
+verbatim in the in-tree build and through the plugin, with the project build's pre-load.
 Asserted: `lmp -h` of the in-tree build lists the package, BPM (WOODBEAM pulls it in) and
 every WOODBEAM style; the small RT specimen breaks the same walls with the same peak load
 (relative 1e-12) as with this project's build; the plain `lmp` has none of the styles,
@@ -18,10 +20,10 @@ import numpy as np
 import pytest
 
 import beamlib as bl
-from conftest import LMP, REPO, lmp_help
+from conftest import LMP, MPI_ENV, REPO, lmp_help
 from rt_runs import differences, finish_rt, start_rt
 
-STYLES = {"bond": ["timoshenko"], "fix": ["gear", "beam/break"], "dump": ["beam"]}
+STYLES = {"bond": ["timoshenko"], "fix": ["gear", "beam/break", "beam/load"], "dump": ["beam"]}
 PLUGIN = Path(os.environ.get("WOODBEAM_PLUGIN", ""))
 
 
@@ -83,7 +85,26 @@ def test_plugin_runs_in_plain_lmp_like_the_built_in_styles(builds, tmp_path):
         assert not set(names) & set(listed[style]), (style, listed[style])
     text, plugged = _thermo_of_a_gear_run(builds[1], tmp_path / "plain", f"plugin load {PLUGIN}\nplugin list\n")
     listed = set(re.findall(r"(\w+) style plugin (\S+)", text))
-    assert {("bond", "timoshenko"), ("fix", "gear"), ("fix", "beam/break")} <= listed, listed
+    assert {("bond", "timoshenko"), ("fix", "gear"), ("fix", "beam/break"), ("fix", "beam/load")} <= listed, listed
     _, built_in = _thermo_of_a_gear_run(LMP, tmp_path / "built_in")
     assert len(plugged) == 7 and np.abs(plugged[:, 1]).max() > 0
     np.testing.assert_allclose(plugged, built_in, rtol=1e-12, atol=0)
+
+
+@pytest.mark.parametrize("way", ["in_tree", "plugin"])
+def test_howto_deck_runs_in_tree_and_through_the_plugin(builds, tmp_path, way):
+    from test_howto_own_specimen import deck, write_grid
+    runs = {}
+    for name, lmp, head in (("project", LMP, ""), (way, builds[0] if way == "in_tree" else builds[1],
+                                                  f"plugin load {PLUGIN}\n" if way == "plugin" else "")):
+        d = tmp_path / name
+        d.mkdir()
+        write_grid(d / "grid.data")
+        (d / "in.howto").write_text(head + deck())
+        p = subprocess.run([str(lmp), "-in", "in.howto", "-log", "none"], cwd=d, capture_output=True, text=True,
+                           timeout=600, stdin=subprocess.DEVNULL, env={**os.environ, **MPI_ENV})
+        assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
+        m = re.search(r"static pre-load to (\S+) \(criticality (\S+), target 0.9\), load (\S+);", p.stdout)
+        assert m and "separated at step" in p.stdout, p.stdout[-2000:]
+        runs[name] = np.array([float(v) for v in m.groups()])
+    np.testing.assert_allclose(runs[way], runs["project"], rtol=1e-12)
