@@ -21,6 +21,7 @@
 #include "force.h"
 #include "group.h"
 #include "modify.h"
+#include "output.h"
 #include "timer.h"
 #include "update.h"
 
@@ -36,7 +37,7 @@ FixBeamLoad::FixBeamLoad(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rate(0.0), t_ramp(0.0), preload_target(0.0), ctol(0.01), drag_t(0.0),
     drag_r(0.0), drag_bit(0), halt_frac(0.25), halt_count(4), halt_every(500),
     solver_kind("cholesky"), newton_tol(1e-9), newton_max(25), nbreaks(0), btol(0.002),
-    isolated(0.8), brk(nullptr), bond(nullptr),
+    isolated(0.8), checkpoint_every(0), brk(nullptr), bond(nullptr),
     phase(PHASE_NEW), s_pre(0.0), step_start(0), xh0(0.0), xp0(0.0), peak(0.0), nlow(0),
     nsolves(0.0), nnewton(0.0), load(0.0), load_held(0.0), disp(0.0), have_static_load(0),
     crit_static(0.0)
@@ -92,6 +93,13 @@ FixBeamLoad::FixBeamLoad(LAMMPS *lmp, int narg, char **arg) :
       btol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(btol > 0.0 && btol < 0.1)) error->all(FLERR, "Fix beam/load: btol must be in (0, 0.1)");
       iarg += 2;
+    } else if (kw == "checkpoint") {
+      need(2);
+      checkpoint_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      checkpoint_file = arg[iarg + 2];
+      if (checkpoint_every < 1)
+        error->all(FLERR, "Fix beam/load: checkpoint needs an interval >= 1 step, got {}", arg[iarg + 1]);
+      iarg += 3;
     } else if (kw == "ctol") {
       need(1);
       ctol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -137,6 +145,16 @@ FixBeamLoad::FixBeamLoad(LAMMPS *lmp, int narg, char **arg) :
   if (preload_target > 0.0 && !WoodBeam::have_petsc())
     error->all(FLERR, "WOODBEAM: fix beam/load preload needs PETSc, and this WOODBEAM was built "
                       "without it: install Debian's petsc-dev (apt-get install petsc-dev) and rebuild");
+
+  // periodic checkpoints by LAMMPS' restart machinery, two files in turn (a job killed
+  // while writing one leaves the other whole): as "restart N FILE.a FILE.b"
+  if (checkpoint_every > 0) {
+    const std::string n = std::to_string(checkpoint_every), a = checkpoint_file + ".a",
+                      b = checkpoint_file + ".b";
+    char *rarg[3] = {const_cast<char *>(n.c_str()), const_cast<char *>(a.c_str()),
+                     const_cast<char *>(b.c_str())};
+    output->create_restart(3, rarg);
+  }
 
   scalar_flag = 1;
   vector_flag = 1;

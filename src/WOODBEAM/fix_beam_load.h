@@ -58,6 +58,8 @@ class FixBeamLoad : public Fix {
   int newton_max;
   int nbreaks;             // sequentially linear static breaks (keywords breaks, btol, isolated)
   double btol, isolated;
+  int checkpoint_every;    // keyword checkpoint: restart files every this many steps
+  std::string checkpoint_file;
 
   class FixBeamBreak *brk;
   class BondTimoshenko *bond;

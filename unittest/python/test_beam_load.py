@@ -253,3 +253,50 @@ def test_sequentially_linear_breaks_are_isolated_static_breaks(rt_default):
     assert fmax <= 1e-8 * pre["load"], (fmax, pre["load"])
     out0, _ = run(rt_default, "sla_none", head + fix + "\n" + tail)
     assert "static breaks" not in out0 and preload_line(out0)["pull"] < pre["pull"]
+    # 2 and 4 ranks: the same static break and pre-load
+    for np_ in (2, 4):
+        outn, dn = run(rt_default, f"sla_np{np_}", head + fix + " breaks 8\n" + tail, np_=np_)
+        pn = preload_line(outn)
+        np.testing.assert_allclose([pn["pull"], pn["load"]], [pre["pull"], pre["load"]], rtol=1e-9)
+        evn = np.loadtxt(dn / "broken.dump", skiprows=9, ndmin=2)
+        assert len(evn) == 1 and set(evn[0][2:4]) == set(ev[0][2:4])
+
+
+def test_a_killed_run_resumes_from_its_checkpoint(rt_default):
+    """checkpoint 500 ckpt: the run is killed (SIGKILL) mid-fracture; resumed from the newer
+    of its two checkpoint files it ends with the same broken walls and the same peak as
+    the uninterrupted run."""
+    import signal
+    import time
+    gauge = "region gauge block $(0.15*v_length_um) $(0.85*v_length_um) INF INF INF INF\n" \
+        "group gauge region gauge\ngroup breakable intersect lattice gauge\nfix brk breakable"
+    head = HEAD.replace("fix brk lattice", gauge)
+    fix = "fix load all beam/load held left pulled right rate 0.1 preload 0.95 drag 10 10 lattice checkpoint 500 ckpt\n"
+    tail = THERMO.replace("thermo 500", "thermo 100") + "thermo_modify flush yes\nrun 100000\n" \
+        "write_dump all local broken.dump f_brk[3] f_brk[4] modify sort 1\n"
+    out, d = run(rt_default, "whole", head + fix + tail)
+    peak_whole = thermo(out)[-1][5]
+    ev_whole = np.loadtxt(d / "broken.dump", skiprows=9, ndmin=2)
+    # the same run, killed once it has broken walls
+    k = rt_default / "killed"
+    k.mkdir()
+    (k / "in.deck").write_text(head + fix + tail)
+    p = subprocess.Popen([LMP, "-in", "in.deck", "-log", "none"], cwd=k, stdout=subprocess.PIPE, text=True,
+                         stdin=subprocess.DEVNULL, env={**os.environ, **MPI_ENV})
+    killed_at = None
+    for line in p.stdout:
+        row = line.split()
+        if len(row) == 10 and row[0].isdigit() and int(row[0]) >= 1600 and float(row[7]) + float(row[8]) > 0:
+            p.send_signal(signal.SIGKILL)
+            killed_at = int(row[0])
+            break
+    p.wait()
+    assert killed_at is not None and p.returncode == -signal.SIGKILL
+    ckpt = max((k / "ckpt.a", k / "ckpt.b"), key=lambda f: f.stat().st_mtime if f.exists() else 0)
+    resume = head.replace("read_data ../small.data", f"read_restart {ckpt.name}").replace("bond_style timoshenko\n", "")
+    out2, _ = run(rt_default, "killed", resume + fix + tail)
+    assert "static pre-load" not in out2 and "separated at step" in out2
+    ev = np.loadtxt(k / "broken.dump", skiprows=9, ndmin=2)
+    assert len(ev) == len(ev_whole) > 10
+    assert {tuple(r) for r in ev.astype(int)} == {tuple(r) for r in ev_whole.astype(int)}
+    np.testing.assert_allclose(thermo(out2)[-1][5], peak_whole, rtol=1e-9)
