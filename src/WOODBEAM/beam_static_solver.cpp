@@ -35,6 +35,7 @@ std::vector<std::string> StaticSolver::unused_options() const { return {}; }
 #include <petscksp.h>
 
 #include <cmath>
+#include <utility>
 
 namespace WoodBeam {
 
@@ -250,9 +251,16 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
     check(PCFactorSetUpMatSolverType(pc), "PCFactorSetUpMatSolverType");
     check(PCFactorGetMatSolverType(pc, &type), "PCFactorGetMatSolverType");
     check(PCFactorGetMatrix(pc, &F), "PCFactorGetMatrix");
-    PetscBool set = PETSC_FALSE;
-    check(PetscOptionsHasName(nullptr, m.prefix.c_str(), "-mat_mumps_icntl_24", &set), "options");
-    if (std::string(type) == MATSOLVERMUMPS && !set) check(MatMumpsSetIcntl(F, 24, 1), "MUMPS ICNTL(24)");
+    // and room for the delayed pivots that detection brings: ICNTL(14), the workspace over
+    // MUMPS' estimate, 80 % instead of 20 % (20 % ran out on 4 ranks of a 6 820-node lattice)
+    const bool mumps = std::string(type) == MATSOLVERMUMPS;
+    const std::pair<int, int> icntl[2] = {{24, 1}, {14, 80}};
+    for (const auto &ic : icntl) {
+      PetscBool set = PETSC_FALSE;
+      const std::string name = "-mat_mumps_icntl_" + std::to_string(ic.first);
+      check(PetscOptionsHasName(nullptr, m.prefix.c_str(), name.c_str(), &set), "options");
+      if (mumps && !set) check(MatMumpsSetIcntl(F, ic.first, ic.second), "MUMPS ICNTL");
+    }
     check(PCSetUp(pc), "factorisation");
     if (std::string(type) == MATSOLVERMUMPS) {
       PetscInt npiv = 0;
@@ -261,6 +269,10 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
     }
     PCFailedReason why;
     check(PCGetFailedReason(pc, &why), "PCGetFailedReason");
+    if (why == PC_FACTOR_OUTMEMORY)
+      throw SolverError("the factorisation ran out of its workspace (PCFailedReason "
+                        "FACTOR_OUTMEMORY): raise MUMPS' ICNTL(14) with keyword petsc "
+                        "\"-mat_mumps_icntl_14 200\", or choose solver gamg");
     if (why != PC_NOERROR || st.null_pivots > 0)
       throw SolverError("the stiffness matrix is singular (" +
                         (st.null_pivots > 0 ? std::to_string(st.null_pivots) + " null pivots"
