@@ -300,8 +300,9 @@ void StaticLattice::solve(const std::vector<double> &b, std::vector<double> &dq)
 {
   dq.resize(b.size());
   // a direct solve's backward error is round-off (~1e-16); an iterative one's its rtol
-  solver->solve(b.data(), dq.data(), 1e-6);
+  const SolveStats st = solver->solve(b.data(), dq.data(), 1e-6);
   nsolves++;
+  nfactor += st.factorised ? 1 : 0;
 }
 
 // q += scale dq for the owned atoms; the ghosts and loading points follow
@@ -531,6 +532,7 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
 {
   StaticPreloadResult out;
   solver.reset(new StaticSolver(world, kind, prefix, options));
+  solver->set_reuse(p.reuse);
   collect_elements();
   update_points();
   check_connected();
@@ -639,6 +641,7 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
     atom->f[i][0] = atom->f[i][1] = atom->f[i][2] = atom->torque[i][0] = atom->torque[i][1] =
         atom->torque[i][2] = 0.0;
   out.solves = nsolves;
+  out.factorisations = nfactor;
   solver.reset();
   return out;
 }

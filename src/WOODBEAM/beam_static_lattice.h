@@ -49,6 +49,7 @@ struct StaticPreload {
   // sequentially linear isolated breaks: at most breaks static breaks, each found at a
   // criticality in [1, 1 + btol] and broken statically when the lattice solved without
   // its walls stays below isolated (else the pre-load goes to target before that break)
+  int reuse = 30;             // cholesky: CG iterations with an earlier factor before refactorising
   int breaks = 0;
   double btol = 0.002, isolated = 0.8;
 };
@@ -59,6 +60,7 @@ struct StaticPreloadResult {
   double load = 0.0, load_held = 0.0;    // x reactions: on the pulled group (tension > 0), the held one
   double residual = 0.0;       // of the last Newton iteration (relative, see above)
   int solves = 0, newton = 0;  // linear solves, Newton iterations
+  int factorisations = 0;      // of them, factorisations (cholesky; the others reuse a factor)
   int static_breaks = 0;       // breaks made statically (each may break several walls)
   int walls_broken = 0;        // walls they broke
   int avalanche = 0;           // 1: a break was not isolated (the pre-load stopped before it)
@@ -104,7 +106,7 @@ class StaticLattice : protected Pointers {
   std::vector<char> off;         // per batch beam: 1 = turned off for a probe
   bool have_pattern = false;
   double mean_length = 1.0;
-  int nsolves = 0;
+  int nsolves = 0, nfactor = 0;
 
   void collect_elements();
   void check_connected();

@@ -27,6 +27,7 @@ SolveStats StaticSolver::solve(const double *, double *, double)
   return SolveStats{};
 }
 std::vector<std::string> StaticSolver::unused_options() const { return {}; }
+void StaticSolver::set_reuse(int) {}
 }    // namespace WoodBeam
 
 #else
@@ -89,6 +90,10 @@ struct StaticSolver::Impl {
   AO ao = nullptr;
   PetscInt nown = 0, first = 0;
   bool changed = true;
+  // cholesky: a factor exists / is of the current values; reuse it as CG's preconditioner
+  // for new values for up to reuse_its iterations (0: always refactorise)
+  bool factored = false, factor_current = false;
+  int reuse_its = 30;
   std::vector<double> xy;
 
   void destroy()
@@ -221,6 +226,7 @@ void StaticSolver::set_pattern(const std::vector<int64_t> &owned, std::vector<in
   if (m.solver == "gamg") m.near_null_space();
   m.setup_ksp();
   m.changed = true;
+  m.factored = m.factor_current = false;
 }
 
 void StaticSolver::set_values(const std::vector<double> &vals)
@@ -237,13 +243,32 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
   check(VecGetArray(m.b, &ba), "VecGetArray");
   for (PetscInt k = 0; k < m.nown; k++) ba[k] = bin[k];
   check(VecRestoreArray(m.b, &ba), "VecRestoreArray");
+  const bool new_values = m.changed;
   if (m.changed) {
     check(KSPSetOperators(m.ksp, m.K, m.K), "KSPSetOperators");
     m.changed = false;
+    m.factor_current = false;
   }
   PC pc;
   check(KSPGetPC(m.ksp, &pc), "KSPGetPC");
-  if (m.solver == "cholesky") {
+  bool solved = false;
+  if (m.solver == "cholesky" && m.factored && !m.factor_current && m.reuse_its > 0) {
+    // the last factor as the preconditioner of CG on the new values (a Newton step's
+    // tangent, the lattice without a few walls: a small change), to a relative residual of
+    // 1e-12; refactorised if CG needs more than reuse_its iterations
+    check(KSPSetType(m.ksp, KSPCG), "KSPSetType");
+    check(KSPSetReusePreconditioner(m.ksp, PETSC_TRUE), "KSPSetReusePreconditioner");
+    check(KSPSetTolerances(m.ksp, 1e-12, 0.0, PETSC_DEFAULT, m.reuse_its), "KSPSetTolerances");
+    check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
+    KSPConvergedReason reason;
+    check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
+    solved = reason > 0;
+    st.reused = solved;
+  }
+  (void) new_values;
+  if (m.solver == "cholesky" && !solved) {
+    check(KSPSetType(m.ksp, KSPPREONLY), "KSPSetType");
+    check(KSPSetReusePreconditioner(m.ksp, PETSC_FALSE), "KSPSetReusePreconditioner");
     // a singular stiffness must be reported, not solved: MUMPS' null pivot detection
     // (ICNTL(24) = 1; PETSc options of the fix may set it otherwise)
     Mat F;
@@ -262,6 +287,8 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
       if (mumps && !set) check(MatMumpsSetIcntl(F, ic.first, ic.second), "MUMPS ICNTL");
     }
     check(PCSetUp(pc), "factorisation");
+    if (!m.factor_current) st.factorised = true;
+    m.factored = m.factor_current = true;
     if (std::string(type) == MATSOLVERMUMPS) {
       PetscInt npiv = 0;
       check(MatMumpsGetInfog(F, 28, &npiv), "MUMPS INFOG(28)");
@@ -279,7 +306,7 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
                                             : std::string(PCFailedReasons[why])) +
                         "): a part of the specimen is not tied to the held and pulled groups");
   }
-  check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
+  if (!solved) check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
   KSPConvergedReason reason;
   check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
   PetscInt its = 0;
@@ -308,6 +335,11 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
   for (PetscInt k = 0; k < m.nown; k++) xout[k] = a[k];
   VecRestoreArrayRead(m.x, &a);
   return st;
+}
+
+void StaticSolver::set_reuse(int iterations)
+{
+  impl->reuse_its = iterations;
 }
 
 std::vector<std::string> StaticSolver::unused_options() const

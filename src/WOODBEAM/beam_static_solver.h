@@ -13,7 +13,9 @@
    Solvers (keyword solver of fix beam/load; PETSc options given to the fix override
    their defaults, with the options prefix "<fix-ID>_"):
      cholesky  direct: KSPPREONLY + PCCHOLESKY by MUMPS (null pivot detection on: a
-               singular stiffness is reported, not solved)
+               singular stiffness is reported, not solved); the matrix of a later solve
+               (Newton's next tangent) is solved by CG with that factor as preconditioner
+               while CG converges within set_reuse() iterations, else factorised again
      gamg      KSPCG + PCGAMG, the three rigid modes of the plane (x, y, rotation) as
                near-null space, rtol 1e-10
      hypre     KSPCG + BoomerAMG, rtol 1e-10
@@ -45,6 +47,8 @@ struct SolveStats {
   int iterations = 0;            // KSP iterations (1 for a direct solve)
   double backward_error = 0.0;   // |b - K x| / (|K| |x| + |b|), max norms
   int null_pivots = 0;           // a direct solve's null pivots (MUMPS INFOG(28))
+  bool factorised = false;       // cholesky: this solve factorised the matrix
+  bool reused = false;           // cholesky: solved by CG with an earlier factor
 };
 
 class StaticSolver {
@@ -68,6 +72,9 @@ class StaticSolver {
   // Throws SolverError if the solver fails or the result does not solve the system
   // (backward error above max_backward_error).
   SolveStats solve(const double *b, double *x, double max_backward_error);
+  // cholesky: solve new values by CG preconditioned with the last factor, refactorising
+  // when CG needs more than this many iterations (0: factorise every new matrix; default 30)
+  void set_reuse(int iterations);
   // options given with the prefix that no solve has used (typos, unknown solvers)
   std::vector<std::string> unused_options() const;
 

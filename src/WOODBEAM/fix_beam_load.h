@@ -59,6 +59,7 @@ class FixBeamLoad : public Fix {
   int nbreaks;             // sequentially linear static breaks (keywords breaks, btol, isolated)
   double btol, isolated;
   int checkpoint_every;    // keyword checkpoint: restart files every this many steps
+  int reuse_its;           // keyword reuse: CG iterations on an earlier factor
   std::string checkpoint_file;
 
   class FixBeamBreak *brk;

@@ -89,10 +89,10 @@ def thermo(out):
 
 def preload_line(out):
     m = re.search(r"static pre-load to (\S+) \(criticality (\S+), target (\S+)\), load (\S+); "
-                  r"(\d+) solves, (\d+) Newton iterations, residual (\S+);", out)
+                  r"(\d+) solves \((\d+) factorisations\), (\d+) Newton iterations, residual (\S+);", out)
     assert m, out[-3000:]
     return dict(pull=float(m[1]), crit=float(m[2]), target=float(m[3]), load=float(m[4]),
-                solves=int(m[5]), newton=int(m[6]), residual=float(m[7]))
+                solves=int(m[5]), factorisations=int(m[6]), newton=int(m[7]), residual=float(m[8]))
 
 
 @pytest.mark.parametrize("drag", [False, True], ids=["no_drag", "drag_offset"])
