@@ -300,3 +300,25 @@ def test_a_killed_run_resumes_from_its_checkpoint(rt_default):
     assert len(ev) == len(ev_whole) > 10
     assert {tuple(r) for r in ev.astype(int)} == {tuple(r) for r in ev_whole.astype(int)}
     np.testing.assert_allclose(thermo(out2)[-1][5], peak_whole, rtol=1e-9)
+
+
+def test_the_tension_deck_with_grip_fix_and_tie_bonds(tmp_path):
+    """examples/common/tension.lmp -var protocol static: with fix beam/grip and with tie bonds
+    (the same beams, woodspec --grips fix | bonds) the same pre-load (1e-9) and peak (1e-6)."""
+    from test_pull_protocol import run as deck_run
+    (tmp_path / "common").symlink_to(REPO / "examples" / "common")
+    (tmp_path.parent / "tools").exists() or (tmp_path.parent / "tools").symlink_to(REPO / "tools")
+    res = {}
+    for grips in ("fix", "bonds"):
+        p, log, d = deck_run(tmp_path, grips, protocol="static", es_target=0.9, grips=grips,
+                             spec="small" if grips == "fix" else "small_bonds")
+        assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
+        out = p.stdout + log
+        ld = np.genfromtxt(d / "out" / f"{'small' if grips == 'fix' else 'small_bonds'}_load_displacement.csv",
+                           delimiter=",", names=True)
+        res[grips] = (preload_line(out), ld["load_nN"].max(), ld["disp_um"][0])
+        assert "separated at step" in out
+    np.testing.assert_allclose(res["bonds"][0]["pull"], res["fix"][0]["pull"], rtol=1e-9)
+    np.testing.assert_allclose(res["bonds"][0]["load"], res["fix"][0]["load"], rtol=1e-9)
+    np.testing.assert_allclose(res["bonds"][1], res["fix"][1], rtol=1e-6)
+    np.testing.assert_allclose(res["fix"][2], res["fix"][0]["pull"], rtol=1e-9)    # the curve starts at the pre-load
