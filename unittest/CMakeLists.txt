@@ -13,6 +13,13 @@ target_include_directories(woodbeam_mech PUBLIC ${CMAKE_SOURCE_DIR}/src/WOODBEAM
 target_compile_options(woodbeam_mech PRIVATE
   $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-math-errno -fno-trapping-math -fopenmp-simd>)
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/WOODBEAM/gear_batch.cpp PROPERTIES COMPILE_OPTIONS "$<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-ffp-contract=off>")
+# the static solver without PETSc (the build of a machine without petsc-dev): its own test
+list(FILTER _cpp_tests EXCLUDE REGEX "test_static_solver_nopetsc")
+add_executable(test_static_solver_nopetsc ${CMAKE_CURRENT_SOURCE_DIR}/cpp/test_static_solver_nopetsc.cpp
+  ${CMAKE_SOURCE_DIR}/src/WOODBEAM/beam_static_solver.cpp)
+target_include_directories(test_static_solver_nopetsc PRIVATE ${CMAKE_SOURCE_DIR}/src/WOODBEAM)
+target_link_libraries(test_static_solver_nopetsc PRIVATE MPI::MPI_CXX GTest::gtest GTest::gtest_main)
+add_test(NAME cpp.test_static_solver_nopetsc COMMAND test_static_solver_nopetsc)
 foreach(_src ${_cpp_tests})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
