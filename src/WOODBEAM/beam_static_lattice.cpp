@@ -303,6 +303,15 @@ void StaticLattice::solve(const std::vector<double> &b, std::vector<double> &dq)
   const SolveStats st = solver->solve(b.data(), dq.data(), 1e-6);
   nsolves++;
   nfactor += st.factorised ? 1 : 0;
+  // the first solve has used every option given: the rest are misspelt or unknown
+  if (nsolves == 1) {
+    const std::vector<std::string> left = solver->unused_options();
+    if (!left.empty()) {
+      std::string names;
+      for (const auto &s : left) names += " " + s;
+      throw SolverError("unknown or unused PETSc option(s):" + names);
+    }
+  }
 }
 
 // q += scale dq for the owned atoms; the ghosts and loading points follow
@@ -537,17 +546,6 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
   update_points();
   check_connected();
   off.assign(bond->beams().size(), 0);
-  // the first solve uses every option given: the rest are misspelt or unknown
-  {
-    std::vector<double> u;
-    tangent_field(u);
-    const std::vector<std::string> left = solver->unused_options();
-    if (!left.empty()) {
-      std::string names;
-      for (const auto &s : left) names += " " + s;
-      throw SolverError("unknown or unused PETSc option(s):" + names);
-    }
-  }
   const double band = p.ctol * p.target;
   double s_now = 0.0, c = 0.0;
   // the start of the current lattice's segment: the unloaded state or the last static break

@@ -255,10 +255,11 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
   if (m.solver == "cholesky" && m.factored && !m.factor_current && m.reuse_its > 0) {
     // the last factor as the preconditioner of CG on the new values (a Newton step's
     // tangent, the lattice without a few walls: a small change), to a relative residual of
-    // 1e-12; refactorised if CG needs more than reuse_its iterations
+    // 1e-10 (Newton's outer loop sets the equilibrium's residual); refactorised if CG needs
+    // more than reuse_its iterations
     check(KSPSetType(m.ksp, KSPCG), "KSPSetType");
     check(KSPSetReusePreconditioner(m.ksp, PETSC_TRUE), "KSPSetReusePreconditioner");
-    check(KSPSetTolerances(m.ksp, 1e-12, 0.0, PETSC_DEFAULT, m.reuse_its), "KSPSetTolerances");
+    check(KSPSetTolerances(m.ksp, 1e-10, 0.0, PETSC_DEFAULT, m.reuse_its), "KSPSetTolerances");
     check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
     KSPConvergedReason reason;
     check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
@@ -276,6 +277,8 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
     check(PCFactorSetUpMatSolverType(pc), "PCFactorSetUpMatSolverType");
     check(PCFactorGetMatSolverType(pc, &type), "PCFactorGetMatSolverType");
     check(PCFactorGetMatrix(pc, &F), "PCFactorGetMatrix");
+    // the factor reads its options (-mat_mumps_...) with this solver's prefix too
+    check(MatSetOptionsPrefix(F, m.prefix.c_str()), "MatSetOptionsPrefix");
     // and room for the delayed pivots that detection brings: ICNTL(14), the workspace over
     // MUMPS' estimate, 80 % instead of 20 % (20 % ran out on 4 ranks of a 6 820-node lattice)
     const bool mumps = std::string(type) == MATSOLVERMUMPS;
