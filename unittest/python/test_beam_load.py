@@ -292,9 +292,15 @@ def test_a_killed_run_resumes_from_its_checkpoint(rt_default):
             break
     p.wait()
     assert killed_at is not None and p.returncode == -signal.SIGKILL
-    ckpt = max((k / "ckpt.a", k / "ckpt.b"), key=lambda f: f.stat().st_mtime if f.exists() else 0)
-    resume = head.replace("read_data ../small.data", f"read_restart {ckpt.name}").replace("bond_style timoshenko\n", "")
-    out2, _ = run(rt_default, "killed", resume + fix + tail)
+    # the newer checkpoint, or the older one if the kill tore the newer one (LAMMPS: "Invalid
+    # LAMMPS restart file"): the reason there are two
+    files = sorted((f for f in (k / "ckpt.a", k / "ckpt.b") if f.exists()), key=lambda f: -f.stat().st_mtime)
+    for ckpt in files:
+        resume = head.replace("read_data ../small.data", f"read_restart {ckpt.name}").replace("bond_style timoshenko\n", "")
+        out2, _ = run(rt_default, "killed", resume + fix + tail, ok=False)
+        if "Invalid LAMMPS restart file" not in out2:
+            break
+    assert "ERROR" not in out2, out2[-3000:]
     assert "static pre-load" not in out2 and "separated at step" in out2
     ev = np.loadtxt(k / "broken.dump", skiprows=9, ndmin=2)
     assert len(ev) == len(ev_whole) > 10
