@@ -213,10 +213,12 @@ def parse_run(text, timefiles):
     if m0 and m1:
         r["run0_s"] = float(m1.group(1)) - float(m0.group(1))
     m = re.search(r"WOODBEAM: fix beam/load (\S+): static pre-load to (\S+) \(criticality (\S+), "
-                  r"target (\S+)\), load (\S+); (\d+) solves, (\d+) Newton iterations, residual (\S+);", text)
+                  r"target (\S+)\), load (\S+); (\d+) solves(?: \((\d+) factori[sz]ations?\))?, (\d+) Newton iterations, "
+                  r"residual (\S+);", text)
     if m:
         r.update(pull_um=float(m.group(2)), criticality=float(m.group(3)), load=float(m.group(5)),
-                 solves=int(m.group(6)), newton=int(m.group(7)), residual=float(m.group(8)))
+                 solves=int(m.group(6)), factorisations=int(m.group(7)) if m.group(7) else None,
+                 newton=int(m.group(8)), residual=float(m.group(9)))
     mm = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = (\S+) \| (\S+) \| (\S+) Mbytes", text)
     if mm:
         r["lammps_mem_mb"] = [float(x) for x in mm[-1]]
@@ -261,6 +263,11 @@ def run_env(args):
     return env
 
 
+def _cpu_snap():
+    v = [int(x) for x in open("/proc/stat").readline().split()[1:]]
+    return sum(v), v[3] + (v[4] if len(v) > 4 else 0)      # total, idle + iowait (jiffies)
+
+
 def run_one(stem, ranks, variant, with_load, args):
     solver, opts = VARIANTS[variant]
     load = LOAD_LINE
@@ -287,10 +294,18 @@ def run_one(stem, ranks, variant, with_load, args):
     cmd += lmp_cmd
     env = run_env(args)
     out = rundir / f"{tag}.out"
+    busy0 = common.wait_quiet(0.25, args.quiet_wait) if args.quiet_wait > 0 else None
     load0 = os.getloadavg()
+    s0 = _cpu_snap()
     rc, wall, peak, killed = run_watched(cmd, rundir, env, out, args.timeout, args.max_total_gb * 2**30)
+    s1 = _cpu_snap()
     text = out.read_text()
     r = parse_run(text, [Path(f"{timef}.{k}") for k in range(ranks)])
+    # cores used by other processes during the run: all busy time less this run's ranks' CPU time
+    hz = os.sysconf("SC_CLK_TCK")
+    busy = ((s1[0] - s0[0]) - (s1[1] - s0[1])) / hz
+    r["other_cores"] = max(0.0, (busy - sum(r["cpu_rank_s"])) / max(wall, 1e-9))
+    r["busy_before"] = busy0
     r.update(rc=rc, wall_s=wall, env={k: env.get(k) for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS",
                                                               "LD_LIBRARY_PATH")}, peak_total_rss_mb=peak / 2**20, loadavg_start=load0,
              loadavg_end=os.getloadavg(), command=" ".join(cmd), deck=str(inp), stdout=str(out))
@@ -393,15 +408,15 @@ def plot(res):
 
 def table(res):
     log(f"{'nodes':>9} {'np':>2} {'variant':>8} {'preload s':>9} {'run0 s':>7} {'total s':>8} "
-        f"{'RSS/rank MB':>16} {'base RSS':>9} {'solves':>6} {'newton':>6}")
+        f"{'RSS/rank MB':>16} {'base RSS':>9} {'solves':>6} {'fact':>4} {'newton':>6} {'other':>5}")
     for r in sorted(res["rows"], key=lambda r: (r["variant"], r["ranks"], r["nodes"])):
         rss = "/".join(f"{x:.0f}" for x in r.get("rss_rank_mb", []))
         brss = max(r.get("base_rss_rank_mb") or [0])
         pre = r.get("preload_s")
         log(f"{r['nodes']:>9} {r['ranks']:>2} {r['variant']:>8} "
             f"{(f'{pre:.2f}' if pre is not None else 'FAIL'):>9} {r.get('run0_s', float('nan')):>7.2f} "
-            f"{r.get('total_s', float('nan')):>8.1f} {rss:>16} {brss:>9.0f} {r.get('solves', '-'):>6} "
-            f"{r.get('newton', '-'):>6}" + (f"  {r['failed']}" if r.get("failed") else ""))
+            f"{r.get('total_s', float('nan')):>8.1f} {rss:>16} {brss:>9.0f} {r.get('solves', '-'):>6} {str(r.get('factorisations', '-')):>4} "
+            f"{r.get('newton', '-'):>6} {r.get('other_cores') or 0:>5.2f}" + (f"  {r['failed']}" if r.get("failed") else ""))
     for k, f in res.get("fits", {}).items():
         t, m = f.get("preload_time"), f.get("max_rss_per_rank")
         log(f"fit {k}: preload time ~ n^{t['exponent']:.3f}" if t else f"fit {k}: -",
@@ -421,6 +436,8 @@ def main():
     ap.add_argument("--blas-dir", help="directory with another libblas.so.3/liblapack.so.3 (LD_LIBRARY_PATH)")
     ap.add_argument("--blas-tag", help="name of that BLAS in the variant (default: the directory's name)")
     ap.add_argument("--threads", type=int, default=1, help="OMP/OpenBLAS threads per rank (default 1)")
+    ap.add_argument("--quiet-wait", type=float, default=120.0,
+                    help="before each run wait up to this many s until other processes use < 1/4 core (0: no)")
     ap.add_argument("--timeout", type=float, default=900.0, help="s per run (default 900)")
     ap.add_argument("--max-total-gb", type=float, default=20.0,
                     help="kill a run whose processes together exceed this RSS (default 20)")
@@ -486,13 +503,16 @@ def main():
                                preload_rss_mb=max(best["rss_rank_mb"]) - max(base["rss_rank_mb"]),
                                peak_total_rss_mb=best["peak_total_rss_mb"],
                                cpu_rank_s=best["cpu_rank_s"], lammps_mem_mb=best.get("lammps_mem_mb"),
-                               solves=best["solves"], newton=best["newton"], residual=best["residual"],
+                               solves=best["solves"], factorisations=best.get("factorisations"), newton=best["newton"], residual=best["residual"],
                                criticality=best["criticality"], pull_um=best["pull_um"], load=best["load"],
                                loadavg_start=best["loadavg_start"], loadavg_end=best["loadavg_end"],
+                               other_cores=best.get("other_cores"), base_other_cores=base.get("other_cores"),
+                               busy_before=best.get("busy_before"),
                                messages=best.get("messages"))
                     log(f"  preload {row['preload_s']:.2f} s (wall diff {row['preload_wall_s']:.2f}), "
                         f"total {row['total_s']:.1f} s, RSS/rank {row['rss_rank_mb']} MB, "
-                        f"{row['solves']} solves, {row['newton']} Newton, load avg {row['loadavg_start'][0]:.1f}")
+                        f"{row['solves']} solves, {row['newton']} Newton, load avg {row['loadavg_start'][0]:.1f}, "
+                        f"other processes {row['other_cores']:.2f} cores")
                 res["rows"] = [x for x in res["rows"] if (x["nodes"], x["ranks"], x["variant"]) != key] + [row]
                 save_results(res)
     save_results(res)
