@@ -25,6 +25,18 @@
 using namespace LAMMPS_NS;
 using namespace WoodBeam;
 
+// the kernel's inputs of beam n of the batch at the atoms' current state (as the force
+// loop reads them); on = 0: the beam without stiffness (turned off for a probe)
+static BeamInput batch_input(const BeamBatch &b, int n, double **x, double **quat, double on = 1.0)
+{
+  const int i = b.i[n], j = b.j[n];
+  double zi[3], zj[3];
+  node_rotation(quat[i], zi);
+  node_rotation(quat[j], zj);
+  return BeamInput{x[j][0] - x[i][0], x[j][1] - x[i][1], zi[0], zi[1], zi[2], zj[0], zj[1], zj[2],
+                   b.ric[n], b.ris[n], b.rjc[n], b.rjs[n], b.L[n], on * b.ka[n], on * b.kb[n], on * b.kc[n]};
+}
+
 StaticLattice::StaticLattice(LAMMPS *lmp, int groupbit_, int held_bit_, int pulled_bit_,
                              BondTimoshenko *bond_, FixBeamBreak *brk_,
                              const std::vector<FixBeamGrip *> &grips_) :
@@ -148,19 +160,14 @@ BeamInput StaticLattice::element_input(const Element &e, int64_t dof[6], int bou
     pulled[o + 1] = pulled[o + 2] = 0;
   };
   roles(e.i, 0);
-  double zi[3], zj[3];
-  node_rotation(quat[e.i], zi);
   if (e.g < 0) {
     const BeamBatch &b = bond->beams();
-    const int j = b.j[e.n];
-    roles(j, 3);
-    node_rotation(quat[j], zj);
+    roles(b.j[e.n], 3);
     // a beam turned off for a probe contributes nothing (its entries stay in the pattern)
-    const double on = off[e.n] ? 0.0 : 1.0;
-    return BeamInput{x[j][0] - x[e.i][0], x[j][1] - x[e.i][1], zi[0], zi[1], zi[2], zj[0], zj[1], zj[2],
-                     b.ric[e.n], b.ris[e.n], b.rjc[e.n], b.rjs[e.n], b.L[e.n], on * b.ka[e.n], on * b.kb[e.n],
-                     on * b.kc[e.n]};
+    return batch_input(b, e.n, x, quat, off[e.n] ? 0.0 : 1.0);
   }
+  double zi[3], zj[3];
+  node_rotation(quat[e.i], zi);
   const Point &p = points[e.g];
   for (int k = 0; k < 3; k++) dof[3 + k] = 3 * (p.tag - 1) + k;
   bound[3] = bound[4] = p.bound;
@@ -361,12 +368,7 @@ double StaticLattice::criticality()
   for (int n = 0; n < b.size(); n++) {
     const double ie = req.inv_eps[n];
     if (ie == 0.0 || (b.ka[n] == 0.0 && b.kb[n] == 0.0) || off[n]) continue;
-    const int i = b.i[n], j = b.j[n];
-    double zi[3], zj[3];
-    node_rotation(quat[i], zi);
-    node_rotation(quat[j], zj);
-    const BeamInput in{x[j][0] - x[i][0], x[j][1] - x[i][1], zi[0], zi[1], zi[2], zj[0], zj[1], zj[2],
-                       b.ric[n], b.ris[n], b.rjc[n], b.rjs[n], b.L[n], b.ka[n], b.kb[n], b.kc[n]};
+    const BeamInput in = batch_input(b, n, x, quat);
     const BeamState s = beam_kernel_any(in);
     const double pull = req.params.peel ? peel_measure(s.Nl, in.dx, in.dy, req.params.tx, req.params.ty) : 0.0;
     const BreakMeasures m = break_measures(s.strain, s.phi_i, s.phi_j, pull, ie, req.params);
@@ -518,18 +520,13 @@ std::vector<BreakCandidate> StaticLattice::candidates()
   for (int n = 0; n < b.size(); n++) {
     const double ie = req.inv_eps[n];
     if (ie == 0.0 || (b.ka[n] == 0.0 && b.kb[n] == 0.0) || off[n]) continue;
-    const int i = b.i[n], j = b.j[n];
-    double zi[3], zj[3];
-    node_rotation(quat[i], zi);
-    node_rotation(quat[j], zj);
-    const BeamInput in{x[j][0] - x[i][0], x[j][1] - x[i][1], zi[0], zi[1], zi[2], zj[0], zj[1], zj[2],
-                       b.ric[n], b.ris[n], b.rjc[n], b.rjs[n], b.L[n], b.ka[n], b.kb[n], b.kc[n]};
+    const BeamInput in = batch_input(b, n, x, quat);
     const BeamState st = beam_kernel_any(in);
     const double pull = req.params.peel ? peel_measure(st.Nl, in.dx, in.dy, req.params.tx, req.params.ty) : 0.0;
     const BreakMechanism mech = break_mechanism(st.strain, st.phi_i, st.phi_j, pull, ie, req.params);
     if (mech == BREAK_NONE) continue;
     const double measure = break_measure(mech, st.strain, st.phi_i, st.phi_j, pull, ie, req.params);
-    out.push_back(BreakCandidate{n, i, j, mech, st.strain, st.phi_i, st.phi_j, st.N, pull, measure, st.energy});
+    out.push_back(BreakCandidate{n, b.i[n], b.j[n], mech, st.strain, st.phi_i, st.phi_j, st.N, pull, measure, st.energy});
   }
   return out;
 }
