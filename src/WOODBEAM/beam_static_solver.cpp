@@ -303,11 +303,23 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
       throw SolverError("the factorisation ran out of its workspace (PCFailedReason "
                         "FACTOR_OUTMEMORY): raise MUMPS' ICNTL(14) with keyword petsc "
                         "\"-mat_mumps_icntl_14 200\", or choose solver gamg");
-    if (why != PC_NOERROR || st.null_pivots > 0)
+    if (st.null_pivots > 0 || why == PC_FACTOR_NUMERIC_ZEROPIVOT || why == PC_FACTOR_STRUCT_ZEROPIVOT)
       throw SolverError("the stiffness matrix is singular (" +
                         (st.null_pivots > 0 ? std::to_string(st.null_pivots) + " null pivots"
                                             : std::string(PCFailedReasons[why])) +
                         "): a part of the specimen is not tied to the held and pulled groups");
+    if (why != PC_NOERROR) {
+      std::string info;
+      if (mumps) {
+        PetscInt g1 = 0, g2 = 0;
+        MatMumpsGetInfog(F, 1, &g1);
+        MatMumpsGetInfog(F, 2, &g2);
+        info = ", MUMPS INFOG(1) = " + std::to_string((long long) g1) + ", INFOG(2) = " +
+            std::to_string((long long) g2) + " (MUMPS' user guide, section 8)";
+      }
+      throw SolverError("the factorisation failed (PCFailedReason " + std::string(PCFailedReasons[why]) +
+                        info + "): check the PETSc options of keyword petsc, or choose another solver");
+    }
   }
   if (!solved) check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
   KSPConvergedReason reason;
