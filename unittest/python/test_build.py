@@ -12,7 +12,7 @@ from conftest import REPO, lmp_help
 
 BUILD = Path(os.environ.get("WOODBEAM_BUILD", REPO / "build"))
 FETCH = REPO / "cmake" / "fetch_lammps.sh"
-STYLES = {"bond": ["timoshenko"], "fix": ["gear", "beam/break"]}
+STYLES = {"bond": ["timoshenko"], "fix": ["gear", "beam/break", "beam/load"]}
 VERSION = os.environ.get("WOODBEAM_LAMMPS_VERSION", "4Feb2025")
 SOURCE = Path(os.environ.get("WOODBEAM_LAMMPS_SOURCE", "/nonexistent"))
 SUITES = {"4Feb2025": "trixie", "4Jul2026": "sid"}
