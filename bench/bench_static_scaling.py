@@ -29,7 +29,12 @@ Examples:
   bench/bench_static_scaling.py --sizes 1e6 --ranks 2 --variants metis par gamg --reuse
 Variants (--variants): default (cholesky, MUMPS defaults), amd (ICNTL(7)=0), metis
 (ICNTL(7)=5), scotch (ICNTL(7)=3), auto (ICNTL(7)=7), par (parallel ordering ICNTL(28)=2,
-ICNTL(29)=1 PT-Scotch), parmetis (ICNTL(28)=2, ICNTL(29)=2), gamg (CG + GAMG), hypre (CG + BoomerAMG).
+ICNTL(29)=1 PT-Scotch), parmetis (ICNTL(28)=2, ICNTL(29)=2), relax20 (ICNTL(14)=20: 20 % workspace
+relaxation instead of PETSc's 80), blr (block low-rank factors ICNTL(35)=2, CNTL(7)=1e-10), gamg (CG +
+GAMG), hypre (CG + BoomerAMG). --mumps-stats adds ICNTL(4)=2 and records MUMPS' analysis,
+factorisation and solve times, the ordering used and its memory estimates (INFOG(17), (19), (21)).
+On this machine (Debian 12's MUMPS 5.5.1) METIS and SCOTCH orderings are "not available": MUMPS
+prints a warning and falls back to PORD; the parallel orderings stop with INFOG(1) = -38.
 """
 import argparse
 import json
@@ -65,6 +70,8 @@ VARIANTS = {
     "auto": ("cholesky", "-mat_mumps_icntl_7 7"),
     "par": ("cholesky", "-mat_mumps_icntl_28 2 -mat_mumps_icntl_29 1"),
     "parmetis": ("cholesky", "-mat_mumps_icntl_28 2 -mat_mumps_icntl_29 2"),
+    "relax20": ("cholesky", "-mat_mumps_icntl_14 20"),
+    "blr": ("cholesky", "-mat_mumps_icntl_35 2 -mat_mumps_cntl_7 1e-10"),
     "gamg": ("gamg", ""),
     "hypre": ("hypre", ""),
 }
@@ -225,6 +232,35 @@ def parse_run(text, timefiles):
     m = re.search(r"^\s*(\d+) atoms\s*$", text, re.M)
     if m:
         r["atoms"] = int(m.group(1))
+    # MUMPS' own statistics (petsc "-mat_mumps_icntl_4 2", --mumps-stats); rank 0's stream
+    st = {}
+    for key, pat in (("analysis_s", r"Elapsed time in analysis driver=\s*(\S+)"),
+                     ("factorisation_s", r"Elapsed time in factorization driver=\s*(\S+)"),
+                     ("solve_s", r"Elapsed time in solve driver=\s*(\S+)")):
+        v = [float(x) for x in re.findall(pat, text)]
+        if v:
+            st[key] = sum(v)
+            st[key.replace("_s", "_calls")] = len(v)
+    for key, pat in (("ordering_used", r"\(7\) Ordering option effectively used\s*=\s*(\d+)"),
+                     ("infog17_mb", r"IC factorization\s*\(INFOG\(17\)\):\s*(\d+)"),
+                     ("infog19_mb", r"Memory allocated, total in Mbytes\s*\(INFOG\(19\)\):\s*(\d+)"),
+                     ("infog22_mb", r"Memory effectively used, total in Mbytes\s*\(INFOG\(22\)\):\s*(\d+)"),
+                     ("infog21_mb", r"Memory effectively used, max in\s*Mbytes\s*\(INFOG\(21\)\):\s*(\d+)"),
+                     ("factorisation_only_s", r"Elapsed time for factorization\s*=\s*(\S+)"),
+                     ("factor_entries", r"INFOG\(9\)\s*=?\s*\S*\s*(\d+)"),
+                     ("flops_elim", r"RINFOG\(3\)\)?\s*:?\s*(\S+)")):
+        m = re.search(pat, text)
+        if m:
+            try:
+                st[key] = float(m.group(1)) if "." in m.group(1) or "E" in m.group(1).upper() else int(m.group(1))
+            except ValueError:
+                pass
+    st["not_available"] = sorted(set(re.findall(r"WARNING: (\w+) not available", text))) or None
+    m = re.search(r"Ordering based on (\S+)", text)
+    if m:
+        st["ordering"] = m.group(1)
+    if st:
+        r["mumps"] = st
     errs = [l.strip() for l in text.splitlines() if "ERROR" in l or "WARNING" in l]
     if errs:
         r["messages"] = errs[:20]
@@ -252,6 +288,8 @@ def variant_name(variant, args):
         name += "+" + (args.blas_tag or Path(args.blas_dir).name)
     if args.threads != 1:
         name += f"+t{args.threads}"
+    if args.mumps_stats:
+        name += "+stats"
     return name
 
 
@@ -270,6 +308,8 @@ def _cpu_snap():
 
 def run_one(stem, ranks, variant, with_load, args):
     solver, opts = VARIANTS[variant]
+    if args.mumps_stats and solver == "cholesky":
+        opts = (opts + " -mat_mumps_icntl_4 2").strip()
     load = LOAD_LINE
     if solver != "cholesky":
         load += f" solver {solver}"
@@ -379,15 +419,18 @@ def plot(res):
         f = fit.get(f"{v}_np{np_}", {})
         ft, fm = f.get("preload_time"), f.get("max_rss_per_rank")
         lab = f"{v}, {np_} rank{'s' if np_ > 1 else ''}"
-        c = colors.setdefault(key, f"C{len(colors)}")
+        c = colors.setdefault(key, plt.cm.tab20(len(colors) % 20))
         ax1.loglog(ns, [r["preload_s"] for r in sel], marks.get(np_, "^") + "-", color=c,
                    label=lab + (f": t ~ n^{ft['exponent']:.2f}" if ft else ""))
-        ax1.loglog(ns, [r["total_s"] for r in sel], marks.get(np_, "^") + ":", color=c, alpha=0.5,
-                   mfc="none", label=lab + ": whole process")
+        main = v == "default"
+        if main:
+            ax1.loglog(ns, [r["total_s"] for r in sel], marks.get(np_, "^") + ":", color=c, alpha=0.5,
+                       mfc="none", label=lab + ": whole process")
         ax2.loglog(ns, [max(r["rss_rank_mb"]) / 1024 for r in sel], marks.get(np_, "^") + "-", color=c,
                    label=lab + (f": RSS ~ n^{fm['exponent']:.2f}" if fm else ""))
-        ax2.loglog(ns, [max(r["base_rss_rank_mb"]) / 1024 for r in sel], marks.get(np_, "^") + ":", color=c,
-                   alpha=0.5, mfc="none", label=lab + ": without fix beam/load")
+        if main:
+            ax2.loglog(ns, [max(r["base_rss_rank_mb"]) / 1024 for r in sel], marks.get(np_, "^") + ":",
+                       color=c, alpha=0.5, mfc="none", label=lab + ": without fix beam/load")
     for ax in (ax1, ax2):
         ax.axvline(1.011e6, color="0.8", lw=0.8)
         ax.grid(True, which="both", alpha=0.3)
@@ -431,6 +474,11 @@ def main():
     ap.add_argument("--variants", nargs="+", default=["default"], choices=sorted(VARIANTS))
     ap.add_argument("--repeat", type=int, default=1, help="runs per configuration, the fastest kept")
     ap.add_argument("--reuse", action="store_true", help="skip configurations already in the JSON")
+    ap.add_argument("--redo-noisy", type=float, metavar="CORES",
+                    help="with --reuse: rerun rows during which other processes used more than CORES cores "
+                         "(the faster of the two runs is kept)")
+    ap.add_argument("--mumps-stats", action="store_true",
+                    help="add -mat_mumps_icntl_4 2 and record MUMPS' analysis/factorisation/solve times and memory")
     ap.add_argument("--gen-only", action="store_true", help="only generate the specimens")
     ap.add_argument("--plot-only", action="store_true", help="only redo the fits, plot and table")
     ap.add_argument("--blas-dir", help="directory with another libblas.so.3/liblapack.so.3 (LD_LIBRARY_PATH)")
@@ -445,7 +493,11 @@ def main():
 
     res = load_results()
     if args.plot_only:
-        res["fits"] = fits(res["rows"])
+        for r in res["rows"]:      # MUMPS statistics re-read from the runs' output, where kept
+            out = CACHE / "runs" / f"{Path(r['specimen']).stem}_np{r['ranks']}_{r['variant']}.out"
+            if r.get("mumps") and out.is_file():
+                r["mumps"] = parse_run(out.read_text(), []).get("mumps") or r["mumps"]
+        save_results(res)
         table(res)
         plot(res)
         return
@@ -462,7 +514,10 @@ def main():
             for variant in args.variants:
                 vname = variant_name(variant, args)
                 key = (info["nodes"], ranks, vname)
-                if args.reuse and any((r["nodes"], r["ranks"], r["variant"]) == key for r in res["rows"]):
+                old = [r for r in res["rows"] if (r["nodes"], r["ranks"], r["variant"]) == key]
+                noisy = args.redo_noisy is not None and old and not old[0].get("failed") and \
+                    (old[0].get("other_cores") or 0.0) > args.redo_noisy
+                if args.reuse and old and not noisy:
                     log(f"reuse {key}")
                     continue
                 best = None
@@ -483,7 +538,7 @@ def main():
                            liblammps_sha256_12=common._SNAP.get("liblammps_sha"),
                            date=time.strftime("%Y-%m-%d %H:%M:%S"), repeat=args.repeat,
                            command=best["command"], base_command=base["command"],
-                           specimen=str(stem) + ".data", env=best.get("env"),
+                           specimen=str(stem) + ".data", env=best.get("env"), deck=best.get("deck"),
                            blas=os.path.realpath(Path(args.blas_dir) / "libblas.so.3") if args.blas_dir
                            else os.path.realpath("/lib/x86_64-linux-gnu/libblas.so.3"))
                 if best.get("rc") != 0 or "solves" not in best:
@@ -508,11 +563,14 @@ def main():
                                loadavg_start=best["loadavg_start"], loadavg_end=best["loadavg_end"],
                                other_cores=best.get("other_cores"), base_other_cores=base.get("other_cores"),
                                busy_before=best.get("busy_before"),
-                               messages=best.get("messages"))
+                               messages=best.get("messages"), mumps=best.get("mumps"))
                     log(f"  preload {row['preload_s']:.2f} s (wall diff {row['preload_wall_s']:.2f}), "
                         f"total {row['total_s']:.1f} s, RSS/rank {row['rss_rank_mb']} MB, "
                         f"{row['solves']} solves, {row['newton']} Newton, load avg {row['loadavg_start'][0]:.1f}, "
                         f"other processes {row['other_cores']:.2f} cores")
+                if noisy and row.get("preload_s") is not None and old[0]["preload_s"] < row["preload_s"]:
+                    log(f"  keeping the earlier, faster run ({old[0]['preload_s']:.2f} s)")
+                    continue
                 res["rows"] = [x for x in res["rows"] if (x["nodes"], x["ranks"], x["variant"]) != key] + [row]
                 save_results(res)
     save_results(res)
