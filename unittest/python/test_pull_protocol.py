@@ -86,4 +86,4 @@ def test_adaptive_brakes_smoothly_before_the_first_break(root):
 def test_unknown_protocol_is_an_error(root):
     p, log, _ = run(root, "bad", protocol="fastest", nsteps_max=CHUNK)
     assert p.returncode != 0
-    assert "ERROR: -var protocol must be adaptive, constant or elastic, not fastest" in p.stdout + log
+    assert "ERROR: -var protocol must be adaptive, constant, elastic or static, not fastest" in p.stdout + log
