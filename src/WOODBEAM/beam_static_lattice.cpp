@@ -358,22 +358,30 @@ void StaticLattice::set_state(const std::vector<double> &q)
   update_points();
 }
 
-// fix beam/break's criticality of the current state (its rule, its thresholds)
-double StaticLattice::criticality()
+// visit(n, state, pull, 1/eps_d, criteria) for every intact beam of this rank's batch that
+// fix beam/break may break, in the current state (its criteria, its thresholds)
+template <class F> void StaticLattice::each_breakable(F visit)
 {
   const BreakCheckRequest req = brk->criteria();
   const BeamBatch &b = bond->beams();
   double **x = atom->x, **quat = atom->quat;
-  double cmax = 0.0;
   for (int n = 0; n < b.size(); n++) {
     const double ie = req.inv_eps[n];
     if (ie == 0.0 || (b.ka[n] == 0.0 && b.kb[n] == 0.0) || off[n]) continue;
     const BeamInput in = batch_input(b, n, x, quat);
     const BeamState s = beam_kernel_any(in);
     const double pull = req.params.peel ? peel_measure(s.Nl, in.dx, in.dy, req.params.tx, req.params.ty) : 0.0;
-    const BreakMeasures m = break_measures(s.strain, s.phi_i, s.phi_j, pull, ie, req.params);
-    cmax = std::max(cmax, break_criticality(m, req.params));
+    visit(n, s, pull, ie, req.params);
   }
+}
+
+// fix beam/break's criticality of the current state
+double StaticLattice::criticality()
+{
+  double cmax = 0.0;
+  each_breakable([&](int, const BeamState &s, double pull, double ie, const BreakParams &bp) {
+    cmax = std::max(cmax, break_criticality(break_measures(s.strain, s.phi_i, s.phi_j, pull, ie, bp), bp));
+  });
   double all;
   MPI_Allreduce(&cmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
   return all;
@@ -384,7 +392,7 @@ double StaticLattice::criticality()
 double StaticLattice::residual(double &load, double &load_held) const
 {
   const int nlocal = atom->nlocal, *mask = atom->mask;
-  double mine[4] = {0.0, 0.0, 0.0, 0.0}, sums[2] = {0.0, 0.0}, all[4], sall[2];
+  double mine[3] = {0.0, 0.0, 0.0}, sums[2] = {0.0, 0.0}, all[3], sall[2];
   for (int i = 0; i < nlocal; i++) {
     const bool in = mask[i] & groupbit;
     const bool bxy = !in || (mask[i] & (held_bit | pulled_bit));
@@ -395,7 +403,7 @@ double StaticLattice::residual(double &load, double &load_held) const
     if (in && (mask[i] & pulled_bit)) sums[0] -= f[0];
     if (in && (mask[i] & held_bit)) sums[1] += f[0];
   }
-  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(sums, sall, 2, MPI_DOUBLE, MPI_SUM, world);
   load = sall[0];
   load_held = sall[1];
@@ -514,20 +522,13 @@ bool StaticLattice::search(double goal, double lo, double hi, const StaticPreloa
 std::vector<BreakCandidate> StaticLattice::candidates()
 {
   std::vector<BreakCandidate> out;
-  const BreakCheckRequest req = brk->criteria();
   const BeamBatch &b = bond->beams();
-  double **x = atom->x, **quat = atom->quat;
-  for (int n = 0; n < b.size(); n++) {
-    const double ie = req.inv_eps[n];
-    if (ie == 0.0 || (b.ka[n] == 0.0 && b.kb[n] == 0.0) || off[n]) continue;
-    const BeamInput in = batch_input(b, n, x, quat);
-    const BeamState st = beam_kernel_any(in);
-    const double pull = req.params.peel ? peel_measure(st.Nl, in.dx, in.dy, req.params.tx, req.params.ty) : 0.0;
-    const BreakMechanism mech = break_mechanism(st.strain, st.phi_i, st.phi_j, pull, ie, req.params);
-    if (mech == BREAK_NONE) continue;
-    const double measure = break_measure(mech, st.strain, st.phi_i, st.phi_j, pull, ie, req.params);
+  each_breakable([&](int n, const BeamState &st, double pull, double ie, const BreakParams &bp) {
+    const BreakMechanism mech = break_mechanism(st.strain, st.phi_i, st.phi_j, pull, ie, bp);
+    if (mech == BREAK_NONE) return;
+    const double measure = break_measure(mech, st.strain, st.phi_i, st.phi_j, pull, ie, bp);
     out.push_back(BreakCandidate{n, b.i[n], b.j[n], mech, st.strain, st.phi_i, st.phi_j, st.N, pull, measure, st.energy});
-  }
+  });
   return out;
 }
 
@@ -596,12 +597,10 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
       throw SolverError("the pre-load did not reach the criticality " + std::to_string(p.target) +
                         " within ctol (last " + std::to_string(c) + ")");
   }
-  double res = 0.0;
   assemble(0.0, true);
   out.residual = residual(out.load, out.load_held);
   out.pull = s_now;
   out.criticality = c;
-  (void) res;
 
   // the quasi-static velocity field dq/ds at this state, and the static offset of its drag
   std::vector<double> us;

@@ -125,6 +125,7 @@ class StaticLattice : protected Pointers {
   bool search(double goal, double lo, double hi, const WoodBeam::StaticPreload &, double &s_now,
               double &c, WoodBeam::StaticPreloadResult &);
   std::vector<WoodBeam::BreakCandidate> candidates();
+  template <class F> void each_breakable(F visit);
 };
 
 }    // namespace LAMMPS_NS

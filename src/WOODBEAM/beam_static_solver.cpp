@@ -243,7 +243,6 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
   check(VecGetArray(m.b, &ba), "VecGetArray");
   for (PetscInt k = 0; k < m.nown; k++) ba[k] = bin[k];
   check(VecRestoreArray(m.b, &ba), "VecRestoreArray");
-  const bool new_values = m.changed;
   if (m.changed) {
     check(KSPSetOperators(m.ksp, m.K, m.K), "KSPSetOperators");
     m.changed = false;
@@ -266,7 +265,6 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
     solved = reason > 0;
     st.reused = solved;
   }
-  (void) new_values;
   if (m.solver == "cholesky" && !solved) {
     check(KSPSetType(m.ksp, KSPPREONLY), "KSPSetType");
     check(KSPSetReusePreconditioner(m.ksp, PETSC_FALSE), "KSPSetReusePreconditioner");
