@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """Time to failure against error: the notched tension test (RT, TR) to final failure.
 
-Every protocol variant (pull protocol constant/adaptive, pull rate, dt, damping) runs the
+Every protocol variant (pull protocol constant/static, pull rate, dt, damping) runs the
 example deck (examples/common/tension.lmp with -var overrides, dumps off) for each seed;
 its wall time is set against its error relative to the slow reference of the same seed
-(1/4 of the deck's pull rate, dt 0.0008; default size: the constant pull; large: the
-elastic start, or --reference constant; REFERENCES): the errors in the peak
+(1/4 of the deck's pull rate, dt 0.0008; default size: the constant pull; large: RT's
+static start at 1/4 of its rate, or --reference constant; REFERENCES): the errors in the peak
 load and in the displacement at the peak (relative), the overlap of the broken-wall sets
 (Jaccard |A n B| / |A u B|) and the ruptures and peels (relative). Beside it the seed
 spread of the references: the standard deviation over the seeds (relative to the mean)
@@ -45,25 +45,16 @@ from woodspec.lammps_io import read_events  # noqa: E402
 
 COMMON = C.REPO / "examples" / "common"
 # the slow references (variants below) per size: --reference NAME, default the first.
-# default size: constant at 1/4 of the default pull rate; large: the elastic start at 1/4
-# of the large deck's 0.04 from criticality 0.7 (197 500 steps on seed 4711), from 0.9
-# (70 500 steps, within 0.36 % of the peak of the one from 0.7 on seed 4711; its pre-load
-# breaks walls on seed 1234: bench/README.md), or the constant pull at 0.01 (~712 000
-# steps; not yet run against the elastic ones)
+# default size: constant at 1/4 of the default pull rate; large: RT's default (static
+# sequentially linear pre-load to 0.9, then 0.02) at 1/4 of its pull rate (the same static
+# pre-load, the damage phase at 0.005), the constant pull at 0.01, TR's constant pull with
+# the 75 us ramp at 1/4 rate. The variants of the removed deck protocols elastic and
+# adaptive (the linear pre-load through Python; the braking pull) are in bench/README.md's
+# history and git.
 REFERENCES = {"default": {"constant": "const_v0.025_dt0.0008"},
-              "large": {"elastic": "elastic_c0.7_v0.01_dt0.0008", "elastic_c0.9": "elastic_c0.9_v0.01_dt0.0008",
-                        "elastic_n1M": "elastic_c0.7_v0.01_dt0.0008_n1M",
+              "large": {"sla_quarter": "static_sla_c0.9_v0.005_dt0.0008",
                         "constant": "const_v0.01_dt0.0008",
-                        # TR at the paper size: the deck's constant pull (0.04, 75 us ramp) at 1/4 rate
-                        "constant_ramp75": "const_v0.01_dt0.0008_ramp75",
-                        # RT's default (sla c0.9 then 0.02) at 1/4 of its pull rate: the same static
-                        # pre-load, the damage phase at 0.005
-                        "sla_quarter": "sla_c0.9_v0.005_dt0.0008"}}
-def elastic(es_target, vel):
-    """The elastic start (es_drag yes, dt 0.0008) with its pre-load criticality and pull rate."""
-    return dict(protocol="elastic", es_target=es_target, es_drag="yes", vel=vel, dt=0.0008)
-
-
+                        "constant_ramp75": "const_v0.01_dt0.0008_ramp75"}}
 # variants: name -> deck variables (over the deck's defaults; every one sets what it
 # varies, so that a change of the deck's defaults does not change a cached variant)
 VARIANTS = {
@@ -78,46 +69,9 @@ VARIANTS = {
     "const_v0.1_dt0.0012": dict(protocol="constant", vel=0.1, dt=0.0012),
     "const_v0.1_dt0.002": dict(protocol="constant", vel=0.1, dt=0.002),
     "const_v0.1_dt0.0016_ramp13": dict(protocol="constant", vel=0.1, dt=0.0016, t_ramp=13.0),
-    "adapt_f3_r13_v0.1_dt0.0016": dict(protocol="adaptive", fast=3.0, t_ramp=13.0, t_brake=13.0, vel=0.1,
-                                       dt=0.0016, crit_slow=0.6),
-    "adapt_f2_r9_v0.1_dt0.0016": dict(protocol="adaptive", fast=2.0, t_ramp=9.0, t_brake=9.0, vel=0.1,
-                                      dt=0.0016, crit_slow=0.8),
     "const_v0.05_dt0.0016_ramp13": dict(protocol="constant", vel=0.05, dt=0.0016, t_ramp=13.0),
-    "adapt_f2_r13_v0.05_dt0.0016": dict(protocol="adaptive", fast=2.0, t_ramp=13.0, t_brake=13.0, vel=0.05,
-                                        dt=0.0016, crit_slow=0.85),
-    "adapt_f2_r13_v0.05_dt0.0008": dict(protocol="adaptive", fast=2.0, t_ramp=13.0, t_brake=13.0, vel=0.05,
-                                        dt=0.0008, crit_slow=0.85),
-    "adapt_f4_r9_v0.05_dt0.0016": dict(protocol="adaptive", fast=4.0, t_ramp=9.0, t_brake=9.0, vel=0.05,
-                                       dt=0.0016, crit_slow=0.8),
     # the deck default with a 3 % shorter ramp: how much a trivial change moves the fracture
     "const_v0.1_dt0.0008_ramp29": dict(protocol="constant", vel=0.1, dt=0.0008, t_ramp=29.0),
-    # static elastic pre-load to a criticality es_target, then vel (examples/common/elastic_start.lmp)
-    "elastic_c0.7_v0.1_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.1, dt=0.0008),
-    "elastic_c0.7_nodrag_v0.1_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="no", vel=0.1, dt=0.0008),
-    "elastic_c0.5_nodrag_v0.1_dt0.0008": dict(protocol="elastic", es_target=0.5, es_drag="no", vel=0.1, dt=0.0008),
-    # the elastic start with a slower damage phase (the rate of the damage phase sets the error)
-    "elastic_c0.7_v0.05_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.05, dt=0.0008),
-    "elastic_c0.7_v0.025_dt0.0008": dict(protocol="elastic", es_target=0.7, es_drag="yes", vel=0.025, dt=0.0008),
-    # large size: the pre-load closer to the first break, the damage phase slower
-    "elastic_c0.7_v0.01_dt0.0008": elastic(es_target=0.7, vel=0.01),
-    # the same with room for seed 1234 (fracture at ~7.6 um: ~650 000 steps at 0.01)
-    "elastic_c0.7_v0.01_dt0.0008_n1M": dict(elastic(es_target=0.7, vel=0.01), nsteps_max=1000000),
-    "elastic_c0.9_v0.01_dt0.0008": elastic(es_target=0.9, vel=0.01),
-    "elastic_c0.7_v0.04_dt0.0008": elastic(es_target=0.7, vel=0.04),
-    "elastic_c0.9_v0.04_dt0.0008": elastic(es_target=0.9, vel=0.04),
-    "elastic_c0.9_v0.03_dt0.0008": elastic(es_target=0.9, vel=0.03),
-    "elastic_c0.9_v0.02_dt0.0008": elastic(es_target=0.9, vel=0.02),
-    "elastic_c0.95_v0.02_dt0.0008": elastic(es_target=0.95, vel=0.02),
-    # the sequentially linear pre-load (es_breaks: isolated breaks static), then es_target and vel
-    "sla_c0.9_v0.02_dt0.0008": dict(elastic(es_target=0.9, vel=0.02), es_breaks=8),
-    "sla_c0.95_v0.02_dt0.0008": dict(elastic(es_target=0.95, vel=0.02), es_breaks=8),
-    "sla_c0.95_v0.01_dt0.0008": dict(elastic(es_target=0.95, vel=0.01), es_breaks=8),
-    "sla_c0.95_v0.04_dt0.0008": dict(elastic(es_target=0.95, vel=0.04), es_breaks=8),
-    "sla_c0.95_v0.05_dt0.0008": dict(elastic(es_target=0.95, vel=0.05), es_breaks=8),
-    "sla_c0.95_v0.1_dt0.0008": dict(elastic(es_target=0.95, vel=0.1), es_breaks=8),
-    "sla_c0.9_v0.1_dt0.0008": dict(elastic(es_target=0.9, vel=0.1), es_breaks=8),
-    "sla_c0.9_v0.05_dt0.0008": dict(elastic(es_target=0.9, vel=0.05), es_breaks=8),
-    "sla_c0.9_v0.005_dt0.0008": dict(elastic(es_target=0.9, vel=0.005), es_breaks=8, nsteps_max=2000000),
     # fix beam/load's corotational static pre-load (PETSc) to es_target, then vel (-var protocol static)
     "static_c0.95_v0.1_dt0.0008": dict(protocol="static", es_target=0.95, vel=0.1, dt=0.0008),
     "static_c0.9_v0.1_dt0.0008": dict(protocol="static", es_target=0.9, vel=0.1, dt=0.0008),
@@ -127,16 +81,21 @@ VARIANTS = {
     # bench decks do not pass size, so they are set here) and the reference at 1/4 of its rate
     "const_v0.04_dt0.0008_ramp75": dict(protocol="constant", vel=0.04, dt=0.0008, t_ramp=75.0, nsteps_max=600000),
     "const_v0.01_dt0.0008_ramp75": dict(protocol="constant", vel=0.01, dt=0.0008, t_ramp=75.0, nsteps_max=2000000),
+    # the sequentially linear start of the RT deck: static pre-load with isolated static breaks
+    "static_sla_c0.95_v0.1_dt0.0008": dict(protocol="static", es_target=0.95, es_breaks=8, vel=0.1, dt=0.0008),
+    "static_sla_c0.9_v0.02_dt0.0008": dict(protocol="static", es_target=0.9, es_breaks=8, vel=0.02, dt=0.0008),
+    "static_sla_c0.9_v0.005_dt0.0008": dict(protocol="static", es_target=0.9, es_breaks=8, vel=0.005, dt=0.0008,
+                                            nsteps_max=2000000),
 }
 # the variant that is the decks' default at this size (marked in the plot)
-DECK_DEFAULT = {"default": "sla_c0.95_v0.1_dt0.0008", "large": "sla_c0.9_v0.02_dt0.0008"}
+DECK_DEFAULT = {"default": "static_sla_c0.95_v0.1_dt0.0008", "large": "static_sla_c0.9_v0.02_dt0.0008"}
 DECK_DEFAULT_TR = {"default": "const_v0.1_dt0.0008", "large": "const_v0.04_dt0.0008_ramp75"}
 
 
 def deck_default(preset, size):
     """The variant that is the deck's default for this preset and size (TR keeps the constant pull)."""
     return (DECK_DEFAULT_TR if preset == "tr" else DECK_DEFAULT)[size]
-QUICK = ["const_v0.1_dt0.0016", "adapt_f2_r13_v0.05_dt0.0016"]
+QUICK = ["const_v0.1_dt0.0016", "static_sla_c0.95_v0.1_dt0.0008"]
 
 
 # ----------------------------------------------------------------- one run
@@ -225,9 +184,7 @@ def run_case(preset, size, seed, var, np_=1, fresh=False, decks_at=None):
     r = dict(history_summary=history_summary(np.loadtxt(d / "out" / "history.txt", comments="#")),
              preset=preset, size=size, seed=seed, var={k: str(x) for k, x in var.items()}, np=np_,
              wall_s=wall, loop_s=sum(loops), loadavg_start=load0, loadavg_end=os.getloadavg(), steps=sum(steps), walls=sorted([list(k) + [m] for k, m in walls.items()]),
-             printed=[ln for ln in log.splitlines() if ln.startswith(("WOODBEAM: pull protocol", "WOODBEAM: dt",
-                      "WOODBEAM: elastic start: static break", "WOODBEAM: elastic start: pre-loaded",
-                      "WOODBEAM: elastic start: the break"))], **peak(ld))
+             printed=[ln for ln in log.splitlines() if ln.startswith(("WOODBEAM: dt", "WOODBEAM: fix beam/load"))], **peak(ld))
     res.write_text(json.dumps(r) + "\n")
     return r
 

@@ -10,6 +10,7 @@
 #include "bond_timoshenko.h"
 #include "fix_beam_break.h"
 #include "fix_beam_grip.h"
+#include "fix_beam_frames.h"
 #include "fix_beam_load.h"
 #include "fix_gear.h"
 
@@ -46,4 +47,5 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   reg(lmp, handle, regfunc, "fix", "beam/break", (void *) &fix_creator<FixBeamBreak>);
   reg(lmp, handle, regfunc, "fix", "beam/grip", (void *) &fix_creator<FixBeamGrip>);
   reg(lmp, handle, regfunc, "fix", "beam/load", (void *) &fix_creator<FixBeamLoad>);
+  reg(lmp, handle, regfunc, "fix", "beam/frames", (void *) &fix_creator<FixBeamFrames>);
 }

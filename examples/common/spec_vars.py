@@ -4,7 +4,7 @@
 usage: spec_vars.py SPEC.json OUT.vars
 The include file defines: lp_left, lp_right (atom IDs), tie_lo, tie_hi (bond
 types of the tie beams), wall_hi, ghost_cut (longest beam + margin, for
-comm_modify cutoff), grip_fix (1: no tie bonds, the ties by fix beam/grip on the
+comm_modify cutoff), lattice_cut (the same for the longest wall), grip_fix (1: no tie bonds, the ties by fix beam/grip on the
 nodes of molecule 2 and 3), peel_area (mean wall cross-section), ring_angle (ring
 tangent direction in the global frame, degrees), width_um, length_um, depth_um,
 and for the nail preset nail_cx, nail_cy (centre of the nail); for a periodic block
@@ -30,6 +30,8 @@ def main(src, dst):
         "tie_hi": (bt.get("ties") or [0, 0])[1],
         "wall_hi": bt["walls"][1],
         "ghost_cut": round(1.2 * longest + 10.0, 3),
+        # the ghost cutoff of the lattice nodes alone (ghost multi): their longest wall
+        "lattice_cut": round(1.2 * s.get("wall_length_max_um", longest) + 10.0, 3),
         "grip_fix": grip_fix,
         "peel_area": s.get("mean_wall_area", s.get("mean_wall_area_um2")),
         "ring_angle": s["ring_tangent_angle_deg"],

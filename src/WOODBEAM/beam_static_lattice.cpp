@@ -572,6 +572,7 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
       solved = false;    // e.g. a fragment cut off: not isolated
     }
     for (const auto &bc : cand) off[bc.bond] = 0;
+    out.breaks.push_back({s_now, nall, solved ? cn : -1.0, solved && cn < p.isolated});
     if (!solved || cn >= p.isolated) {
       out.avalanche = 1;
       to_target = true;

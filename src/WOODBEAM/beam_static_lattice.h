@@ -54,6 +54,14 @@ struct StaticPreload {
   double btol = 0.002, isolated = 0.8;
 };
 
+// one break the pre-load found (criticality in [1, 1 + btol]) and probed
+struct StaticBreakRecord {
+  double pull = 0.0;           // the pull displacement at which it breaks
+  int walls = 0;               // walls that meet the criterion there
+  double without = -1.0;       // criticality of the lattice solved without them (-1: no solution)
+  int isolated = 0;            // 1: broken statically; 0: the pre-load stopped before it
+};
+
 struct StaticPreloadResult {
   double pull = 0.0;           // the pre-load's pull displacement
   double criticality = 0.0;    // fix beam/break's criticality there
@@ -64,6 +72,7 @@ struct StaticPreloadResult {
   int static_breaks = 0;       // breaks made statically (each may break several walls)
   int walls_broken = 0;        // walls they broke
   int avalanche = 0;           // 1: a break was not isolated (the pre-load stopped before it)
+  std::vector<StaticBreakRecord> breaks;    // in the order found
 };
 
 }    // namespace WoodBeam

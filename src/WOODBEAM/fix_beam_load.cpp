@@ -415,6 +415,15 @@ void FixBeamLoad::static_preload()
   nnewton += r.newton;
   have_static_load = 1;
   if (comm->me == 0 && nbreaks > 0)
+    for (std::size_t k = 0; k < r.breaks.size(); k++) {
+      const auto &b = r.breaks[k];
+      utils::logmesg(lmp,
+                     "WOODBEAM: fix beam/load {}: break {} at pull {:.15g}: {} walls, criticality "
+                     "without them {:.6g}: {}\n",
+                     id, k + 1, b.pull, b.walls, b.without,
+                     b.isolated ? "isolated, broken statically" : "not isolated");
+    }
+  if (comm->me == 0 && nbreaks > 0)
     utils::logmesg(lmp, "WOODBEAM: fix beam/load {}: {} static breaks ({} walls){}\n", id,
                    r.static_breaks, r.walls_broken,
                    r.avalanche ? "; the next break was not isolated: pre-loaded before it" : "");

@@ -502,6 +502,30 @@ void FixGear::check_blowup(const double local[2])
 }
 
 /* ----------------------------------------------------------------------
+   the slowest amplitude decay rate (1/time) the drag gives a mode of the damped
+   atoms: min(gamma_t / m, gamma_r / I) ftm2v / 2 over them (0: no drag)
+------------------------------------------------------------------------- */
+
+double FixGear::slowest_damping()
+{
+  if (!damp_flag || !atom->rmass || !atom->radius) return 0.0;
+  double mmax[2] = {0.0, 0.0};
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit) || !(mask[i] & damp_groupbit)) continue;
+    const double m = atom->rmass[i], r = atom->radius[i];
+    mmax[0] = MAX(mmax[0], m);
+    mmax[1] = MAX(mmax[1], inertia * m * r * r);
+  }
+  double all[2];
+  MPI_Allreduce(mmax, all, 2, MPI_DOUBLE, MPI_MAX, world);
+  if (!(all[0] > 0.0)) return 0.0;
+  const double rt = gamma_t / all[0];
+  const double rr = all[1] > 0.0 ? gamma_r / all[1] : rt;
+  return 0.5 * force->ftm2v * MIN(rt, rr);
+}
+
+/* ----------------------------------------------------------------------
    critical time step from the Gershgorin bound of bond style timoshenko
    (or the user's omega_max), printed at each run setup
 ------------------------------------------------------------------------- */
@@ -555,14 +579,16 @@ void FixGear::stability_estimate()
                    dt, dtcrit, Gear::STABILITY_LIMIT, omega_max);
     return;
   }
-  // below dt_c the physical roots still grow by 1 + g(h) per step (weak instability)
-  const double g = Gear::growth_per_step(h);
+  // below dt_c the physical roots still grow by 1 + g(h) per step (weak instability);
+  // the drag (keyword damp) takes at least gamma ftm2v / (2 m) dt per step off the
+  // amplitude of a mode of the damped atoms (m: their largest mass, or I for gamma_r)
+  const double g = Gear::growth_per_step(h) - slowest_damping() * dt;
   const double nsteps = (double) update->nsteps;
   if (g > 0.0 && g * nsteps > log(1.1))
     error->warning(FLERR,
-                   "Fix gear: timestep {:.6g} (omega_max*dt = {:.4g}): an undamped mode at "
+                   "Fix gear: timestep {:.6g} (omega_max*dt = {:.4g}): a mode at "
                    "omega_max can grow by a factor {:.3g} in amplitude over this run of {} steps "
-                   "(weak instability of the Gear scheme, {:.3g} per step); without damping use "
+                   "(weak instability of the Gear scheme, net of the drag {:.3g} per step); without damping use "
                    "timestep <= {:.6g} = {}/omega_max",
                    dt, h, exp(MIN(g * nsteps, 700.0)), update->nsteps, g,
                    Gear::RECOMMENDED_WDT / omega_max, Gear::RECOMMENDED_WDT);

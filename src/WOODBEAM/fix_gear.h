@@ -86,6 +86,7 @@ class FixGear : public Fix {
   void init_atom(int);
   void note_flag(signed char);
   void damp_and_2d();
+  double slowest_damping();
   void stability_estimate();
   void sync_theta_with_quat();
   void check_blowup(const double local[2]);

@@ -1,4 +1,5 @@
-"""Linear elastic solve of a tension specimen for a unit pull (the deck's protocol elastic).
+"""Linear elastic solve of a tension specimen for a unit pull: an independent reference of
+fix beam/load's static solves (the package's decks load through that fix).
 
 The specimen's beams (the data file's bonds, bond_style timoshenko coefficients
 E, w, depth, G: A = w depth, I = depth w^3 / 12) and, for ``--grips fix``, the ties of
@@ -9,12 +10,10 @@ bond). Boundary conditions of tension.lmp: the left loading point held in x, y, 
 right one moved by 1 in x with y held, both free to rotate; every node free in the
 plane. The result is per atom (ux, uy, theta) per unit pull displacement.
 
-``--broken DUMP`` solves the damaged lattice of a sequentially linear pre-load: the walls
-fix beam/break broke (its crack dump, ``write_dump all local DUMP f_brk[*]``: ruptures and
-peels alike remove the wall) are left out of the data file's bonds. Which walls break
-is decided in LAMMPS only (fix beam/break); this module solves linear fields.
+``without_walls`` solves a damaged lattice: the walls fix beam/break broke (its crack
+dump, ``write_dump all local DUMP f_brk[*]``: ruptures and peels alike remove the wall)
+are left out of the data file's bonds.
 """
-import json
 import os
 import sys
 
@@ -23,7 +22,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from .events import ATOMS
-from .lammps_io import read_data, read_events
+from .lammps_io import read_events
 from .nested_dissection import dof_order, node_order
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
@@ -150,110 +149,3 @@ def unit_pull(data, meta, damp=(0.0, 0.0)):
     d = np.zeros(n)
     d[free] = solve(drag.ravel()[free])
     return u.reshape(-1, 3), d.reshape(-1, 3), float((K @ u)[3 * right]), float((K @ d)[3 * right])
-
-
-def write_atomfiles(stem, ids, u, what="per unit pull displacement", names=("ux", "uy", "th")):
-    """Three LAMMPS atomfiles (variable atomfile) STEM_ux.atom, _uy, _th (radians)."""
-    id_list = np.asarray(ids, np.int64).tolist()
-    for k, name in enumerate(names):
-        with open(f"{stem}_{name}.atom", "w") as fh:
-            fh.write(f"# woodspec elastic_start: {name} {what}\n{len(ids)}\n")
-            fh.write("".join(map("%d %.12e\n".__mod__, zip(id_list, u[:, k].tolist()))))
-
-
-def write_walls_off(stem, pairs):
-    """STEM_off.lmp / STEM_on.lmp: per wall (atom IDs a b) a group of its two atoms and
-    delete_bonds multi (off) / multi undo (a group of the walls' atoms together could hold other
-    bonds between them; one of two atoms holds only their wall)."""
-    for name, how in (("off", ""), ("on", " undo")):
-        with open(f"{stem}_{name}.lmp", "w") as fh:
-            fh.write(f"# woodspec elastic_start: {len(pairs)} walls {name}\n")
-            for a, b in pairs:
-                fh.write(f"group es_wall id {a} {b}\ndelete_bonds es_wall multi{how}\ngroup es_wall delete\n")
-
-
-class KeptFiles:
-    """The parsed specimen files a solver server keeps between calls (one version per
-    path: a file changed on disk is read again); their arrays are read-only."""
-
-    def __init__(self):
-        self.files = {}
-
-    def load(self, path, parse):
-        st = os.stat(path)
-        key = (st.st_ino, st.st_size, st.st_mtime_ns)
-        kept = self.files.get(os.path.realpath(path))
-        if kept is None or kept[0] != key:
-            value = parse(path)
-            for v in (value.values() if isinstance(value, dict) else ()):
-                if isinstance(v, np.ndarray):
-                    v.setflags(write=False)
-            kept = self.files[os.path.realpath(path)] = (key, value)
-        return kept[1]
-
-    def main(self, argv):
-        return main(argv, self)
-
-
-def _read_json(path):
-    with open(path) as fh:
-        return json.load(fh)
-
-
-def parser():
-    import argparse
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("data", help="the specimen's LAMMPS data file")
-    ap.add_argument("--json", default=None, help="JSON sidecar (default: data file with .json)")
-    ap.add_argument("-o", "--out", required=True,
-                    help="stem of the atomfiles: _ux/_uy/_th.atom (unit pull), _dx/_dy/_dth.atom (drag offset)")
-    ap.add_argument("--damp", type=float, nargs=2, default=(0.0, 0.0), metavar=("GAMMA", "GAMMA_ROT"),
-                    help="fix gear damp of the lattice nodes (translation, rotation)")
-    ap.add_argument("--broken", nargs="+", default=None, metavar="DUMP",
-                    help="crack dumps of fix beam/break (f_ID[*]: its events, or with break no the walls "
-                    "of a probe): solve without these walls")
-    ap.add_argument("--walls-off", default=None, metavar="STEM",
-                    help="also write STEM_off.lmp / STEM_on.lmp: LAMMPS commands that turn the walls of the "
-                    "last --broken dump off and on again (delete_bonds off / undo)")
-    ap.add_argument("--serve", default=None, metavar="SOCKET",
-                    help="after the solve, keep a server at the Unix socket SOCKET that answers the next "
-                    "solves of this run (elastic_start_cli.py --via SOCKET ...; --stop SOCKET ends it), "
-                    "with the specimen files parsed once (tools/solver_service.py)")
-    return ap
-
-
-def main(argv=None, kept=None):
-    """The command line; ``kept`` (KeptFiles): a server's parsed files."""
-    a = parser().parse_args(argv)
-    serving = a.serve is not None and kept is None
-    if serving:                # the server keeps what this call parsed (the fork copies it)
-        kept = KeptFiles()
-    load = kept.load if kept is not None else (lambda path, parse: parse(path))
-    data = load(a.data, read_data)
-    nb = 0
-    if a.broken:
-        lists = [broken_pairs(f) for f in a.broken]
-        pairs = np.concatenate(lists)
-        data, nb = without_walls(data, pairs), len(np.unique(np.sort(pairs, axis=1), axis=0))
-        if a.walls_off:
-            write_walls_off(a.walls_off, lists[-1])
-    meta = load(a.json or os.path.splitext(a.data)[0] + ".json", _read_json)
-    try:
-        u, d, k, kd = unit_pull(data, meta, a.damp)
-    except ValueError as e:    # e.g. broken walls left a node or a piece unconnected
-        print(f"WOODBEAM: elastic start: no solution: {e}")
-        return 1
-    ids = data["atoms"][:, 0].astype(np.int64)
-    write_atomfiles(a.out, ids, u)
-    write_atomfiles(a.out, ids, d, "drag offset per unit pull velocity", ("dx", "dy", "dth"))
-    print(f"WOODBEAM: elastic start: unit pull solved for {len(u)} atoms"
-          + (f" without {nb} broken walls" if a.broken else "") + f", stiffness {k:.6g} nN/um, "
-          f"drag offset of the pull load {kd:.6g} nN per um/us")
-    if serving:
-        import solver_service
-        solver_service.serve_in_background(a.serve, kept.main)
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -102,8 +102,8 @@ def test_parser_knows_the_documented_names():
 
 
 def test_decks_use_the_shared_crack_header():
-    """The decks' dumps (series: examples/common/output_frames.lmp, which both decks include;
-    final: each deck) are written with the one header."""
+    """The decks' dumps (series: examples/common/output_frames.lmp and output_final.lmp, which both
+    decks include) are written with the one header."""
     header = (REPO / "examples" / "common" / "crack_columns.lmp").read_text()
     m = re.search(r'^variable crack_header string "([^"]*)"', header, re.M)
     words = m.group(1).split()
@@ -113,17 +113,18 @@ def test_decks_use_the_shared_crack_header():
     frames = (REPO / "examples" / "common" / "output_frames.lmp").read_text()
     assert "include ${common}/crack_columns.lmp" in frames
     assert re.search(r"^dump_modify cracks .*\$\{crack_header\}", frames, re.M)
-    assert re.search(r"^write_dump all local \S*cracks\.\*\.dump f_brk\[\*\] modify .*\$\{crack_header\}", frames, re.M)
+    final = (REPO / "examples" / "common" / "output_final.lmp").read_text()
+    assert re.search(r'^  "write_dump all local \S*cracks\.\*\.dump f_brk\[\*\] modify .*\$\{crack_header\}', final, re.M)
     # the beams dump is dump beam with its default (OVITO) header
     assert re.search(r'^variable frame_beam_cols string "atom1 atom2 ', frames, re.M)
     assert re.search(r"^dump beams lattice beam .*\$\{frame_beam_cols\}", frames, re.M)
     assert not re.search(r"^dump_modify beams .*(colname|label)", frames, re.M)
     for deck in (REPO / "examples" / "common" / "tension.lmp", REPO / "examples" / "nail" / "in.nail"):
         text = deck.read_text()
-        assert "include ${common}/output_frames.lmp" in text, deck
+        assert "include ${common}/output_frames.lmp" in text and "include ${common}/output_final.lmp" in text, deck
         assert not re.search(r"^dump ", text, re.M), deck
-        assert re.search(r"^write_dump all local \S*cracks\.final\.dump f_brk\[\*\] modify \$\{crack_header\}",
-                         text, re.M), deck
+    assert re.search(r"^write_dump all local \S*cracks\.final\.dump f_brk\[\*\] modify \$\{crack_header\}",
+                     final, re.M)
 
 
 def test_beam_and_crack_dumps_open_in_ovito(tmp_path):

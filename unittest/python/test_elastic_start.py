@@ -1,120 +1,12 @@
-"""The static elastic start of the tension decks (-var protocol elastic:
-tools/woodspec/elastic_start.py, examples/common/elastic_start.lmp) on a small notched RT
-specimen with the examples' own deck.
-
-* The linear solve against LAMMPS: the deck applies the unit-pull solution scaled to a
-  small pre-load (criticality 0.01, well inside the linear range); the forces and torques
-  LAMMPS' beams and grips (fix beam/grip) then leave on the free nodes vanish relative
-  to the pull load (an unsolved or misassembled field leaves loads of the order of the
-  pull load per node), the held loading point carries the pull load, and the pull load
-  over the pre-load is the solver's stiffness.
-* The drag offset: with it the beams' loads on the free nodes balance fix gear's drag
-  of the quasi-static velocity field (the steady state of the pull), without it they
-  do not.
-* The deck path: pre-load to the default criticality target (0.7) within its tolerance,
-  pulled on at vel from there; the load-displacement curve starts at the pre-load and
-  the first wall breaks later; peak and displacement at the peak agree with the
-  constant protocol (ramp from rest) to 1 % and 2 % (measured: +0.25 %, +1.07 %).
+"""The Python sparse solver of tools/woodspec/elastic_start.py (nested dissection order,
+SuperLU without pivoting, one refinement step), kept as an independent reference of the
+package's static solves (bench/bench_elastic_solve.py; the decks load through fix
+beam/load): against scipy's default solver within the perturbation bound of the two
+backward-stable solutions, the dissection's top separator, and a singular stiffness.
 """
-import re
-import sys
-
 import numpy as np
 import pytest
-from conftest import MPIRUN, REPO
-from test_pull_protocol import root, run as deck_run  # noqa: F401  (the deck runner, its fixture)
-
-sys.path.insert(0, str(REPO / "tools"))
-from woodspec.lammps_io import read_dump  # noqa: E402
-
-HOOK = "write_dump all custom out/preload.dump id type fx fy tqz modify sort id\n"
-
-
-def run(root, name, np_=1, **var):
-    p, log, d = deck_run(root, name, files={"hookforces.lmp": HOOK}, np_=np_, **var)
-    assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
-    return p.stdout + log, d
-
-
-def curve(d):
-    return np.genfromtxt(d / "out" / "small_load_displacement.csv", delimiter=",", names=True)
-
-
-def test_linear_solve_leaves_no_load_on_the_free_nodes(root):
-    log, d = run(root, "elastic_linear", protocol="elastic", es_target=0.01, nsteps_max=250, hook_run="hookforces",
-                 damp=0.0)                                 # no drag: no drag offset
-    k = float(re.search(r"unit pull solved for \d+ atoms, stiffness (\S+) nN/um", log).group(1))
-    m = re.findall(r"^WOODBEAM: elastic start: pre-load (\S+) um, criticality (\S+) .* load (\S+) nN$", log, re.M)
-    s, c, load = map(float, m[-1])
-    assert abs(c - 0.01) <= 0.01 * 0.01 + 1e-12 and 0.0 < s < 0.05, m
-    f = read_dump(d / "out" / "preload.dump", last=True)
-    typ = f.column("type")
-    free = typ == 1
-    fmax = np.abs(np.column_stack([f.column("fx"), f.column("fy")])[free]).max()
-    assert fmax < 2e-3 * load, (fmax, load)
-    # a torque over the longest wall (~25 um) is a force
-    assert np.abs(f.column("tqz")[free]).max() / 25.0 < 2e-3 * load
-    np.testing.assert_allclose(load / s, k, rtol=2e-3)
-    ld = curve(d)
-    np.testing.assert_allclose(ld["load_left_nN"][0], ld["load_nN"][0], rtol=2e-3)   # held = pulled
-
-
-def test_drag_offset_balances_the_drag_of_the_pull(root):
-    """With the drag offset the beams' loads on the nodes balance fix gear's drag of the
-    quasi-static velocity field, gamma vel (ux, uy) per node (vel 1: the drag well above
-    the corotational beams' nonlinear residual at this pre-load)."""
-    gamma, vel = 10.0, 1.0
-    log, d = run(root, "elastic_drag", protocol="elastic", es_target=0.03, nsteps_max=250, hook_run="hookforces",
-                 damp=gamma, vel=vel)
-    assert "criticality 0.03" in log or re.search(r"pre-loaded to .* \(criticality 0\.029", log), log[-2000:]
-    f = read_dump(d / "out" / "preload.dump", last=True)
-    free = f.column("type") == 1
-    ids = f.column("id").astype(int)
-    for col, name in (("fx", "ux"), ("fy", "uy")):
-        u = np.zeros(ids.max() + 1)
-        a = np.loadtxt(d / "out" / f"small_elastic_{name}.atom", skiprows=2)
-        u[a[:, 0].astype(int)] = a[:, 1]
-        drag = gamma * vel * u[ids][free]
-        slope = np.dot(f.column(col)[free], drag) / np.dot(drag, drag)
-        assert abs(slope - 1.0) < 0.03, (col, slope)      # measured 1.002, 1.011
-    log0, d0 = run(root, "elastic_nodrag", protocol="elastic", es_target=0.03, nsteps_max=250,
-                   hook_run="hookforces", damp=gamma, vel=vel, es_drag="no")
-    f0 = read_dump(d0 / "out" / "preload.dump", last=True)
-    assert np.abs(f0.column("fx")[free]).max() < 0.3 * np.abs(f.column("fx")[free]).max()
-
-
-def test_deck_preloads_to_the_target_and_pulls_to_failure(root):
-    log, d = run(root, "elastic", protocol="elastic")
-    m = re.search(r"^WOODBEAM: elastic start: pre-loaded to (\S+) um \(criticality (\S+), target (\S+)\)", log, re.M)
-    s, c, target = map(float, m.groups())
-    assert target == 0.7 and abs(c - target) <= 0.01 * target, m.group(0)
-    v = [float(x) for x in re.findall(r"^velocity right set ([-+.eE0-9]+) 0\.0 0\.0$", log, re.M)]
-    assert v and all(x == 0.1 for x in v)                  # no ramp
-    ld = curve(d)
-    np.testing.assert_allclose(ld["disp_um"][0], s, rtol=2e-5)      # (printed to 5 digits)
-    # the displacement counts the pre-load
-    assert ld["ruptures"][0] + ld["peels"][0] == 0 and ld["ruptures"][-1] > 0
-    ref = curve(run(root, "elastic_constant_ref", protocol="constant")[1])
-    i, j = np.argmax(ld["load_nN"]), np.argmax(ref["load_nN"])
-    np.testing.assert_allclose(ld["load_nN"][i], ref["load_nN"][j], rtol=0.01)
-    # the displacement at the peak to 2 %: the constant pull itself is 1.7-3.5 % off the
-    # slow reference at the default size (bench/README.md)
-    np.testing.assert_allclose(ld["disp_um"][i], ref["disp_um"][j], rtol=0.02)
-    assert len(ld) < 0.3 * len(ref)                        # the elastic ramp skipped
-
-
-
-@pytest.mark.skipif(MPIRUN is None, reason="no mpirun")
-def test_elastic_start_is_decomposition_independent(root):
-    """The elastic start on 2 ranks (solve on rank 0, atomfiles read by all, run 0 search):
-    the same pre-load, curve and broken walls as on 1 rank, to round-off (1e-8 of the peak)."""
-    runs = [run(root, f"elastic_np{n}", np_=n, protocol="elastic") for n in (1, 2)]
-    pre = [re.search(r"^WOODBEAM: elastic start: pre-loaded to (\S+) um", log, re.M).group(1) for log, _ in runs]
-    assert pre[0] == pre[1]
-    a, b = (curve(d) for _, d in runs)
-    assert len(a) == len(b)
-    np.testing.assert_allclose(b["load_nN"], a["load_nN"], rtol=0, atol=1e-8 * a["load_nN"].max())
-    assert (a["ruptures"] == b["ruptures"]).all() and (a["peels"] == b["peels"]).all()
+from conftest import REPO  # noqa: F401  (puts tools/ on sys.path)
 
 
 def grid_frame(nx, ny, seed=3):

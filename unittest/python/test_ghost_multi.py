@@ -3,7 +3,7 @@
 Tie bonds (-var grips bonds; fix beam/grip, the default, needs no long cutoff at all).
 examples/common/tension.lmp (-var ghost multi, the default) gives the long comm cutoff
 (> longest tie beam) only to the loading points (atom types 2, 3) and a lattice cutoff
-(1.2 x longest wall + 10 um, measured by run 0) to the nodes. This is only a change of
+(1.2 x longest wall + 10 um, from the specimen's .vars: woodspec's wall_length_max_um) to the nodes. This is only a change of
 which atoms are ghosts: the tie beams are listed node first (tool), so with newton_bond
 on the owner of the node computes each tie and needs just the loading point as a ghost.
 Checks, on 1 and 2 ranks: the load-displacement CSV (every 100 steps, %.15g), the
@@ -79,8 +79,8 @@ def test_multi_equals_single(deck, np):
         pytest.skip("no mpirun")
     t_s, csv_s, fin_s = _run(deck, np, "single")
     t_m, csv_m, fin_m = _run(deck, np, "multi")
-    assert "mode multi cutoff/multi 1" in t_m
-    assert "run 0 post no" in t_m and "run 0 post no" not in t_s
+    multi = re.compile(r"^comm_modify vel yes mode multi cutoff/multi 1 [0-9.]+ cutoff/multi 2\*3 ", re.M)
+    assert multi.search(t_m) and not multi.search(t_s)
     assert csv_s.count("\n") >= STEPS // 100
     assert csv_m == csv_s                      # load, displacement, stress every 100 steps
     th_s, th_m = _thermo(t_s), _thermo(t_m)
@@ -95,7 +95,7 @@ def test_multi_equals_single(deck, np):
 def test_newton_bond_off_falls_back_to_single(deck):
     text, csv, _ = _run(deck, 1, "multi", extra=("-var", "newton_bond", "off"))
     assert "WOODBEAM: newton_bond off" in text and "using one comm cutoff" in text
-    assert "mode multi" not in text.split("newton_bond off", 1)[1]
+    assert not re.search(r"^comm_modify .*mode multi", text.split("newton_bond off", 1)[1], re.M)
 
 
 def test_bad_ghost_value(deck):

@@ -1,4 +1,4 @@
-"""Frames that follow the events (examples/common/output_frames.lmp), on the small RT
+"""Frames that follow the events (fix beam/frames in examples/common/output_frames.lmp), on the small RT
 specimen of the example tests, the deck unchanged:
 
 - the frames are the ones the documented rule gives, recomputed here from the
@@ -39,7 +39,7 @@ def _run(tmp, name, extra=(), np_=1):
     p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=900, env={**os.environ, **MPI_ENV},
                        stdin=subprocess.DEVNULL)
     assert p.returncode == 0 and "ERROR" not in p.stdout, p.stdout[-3000:]
-    m = re.search(r"^WOODBEAM: frames: at most (\d+) per family .*, one per (\S+) um of disp or (\S+) broken walls, "
+    m = re.search(r"^WOODBEAM: frames: at most (\d+) per family .*, one per (\S+) of v_disp or (\S+) of v_frame_broken, "
                   r"decided every (\d+) steps", p.stdout, re.M)
     assert m, p.stdout[-3000:]
     budget, dd, dn, every = int(m.group(1)), float(m.group(2)), float(m.group(3)), int(m.group(4))
@@ -128,24 +128,24 @@ def test_one_trajectory_per_family(runs):
     assert steps == r["steps"]["nodes"]
 
 
-@pytest.mark.parametrize("var, text", [(("frames", "1"), "-var frames must be >= 2"),
-                                       (("frame_check", "300"), "-var frame_check must divide the chunk")])
+@pytest.mark.parametrize("var, text", [(("frames", "1"), "Fix beam/frames: the budget must be >= 2 (first and final frame), got 1"),
+                                       (("frame_check", "0"), "Fix beam/frames: N must be >= 1, got 0")])
 def test_bad_frame_settings(tmp_path, var, text):
-    """A budget without room for the first and final state, or decisions that do not fit
-    the chunks, stop the deck with an error before the run."""
+    """A budget without room for the first and final state, or no decision interval, stop
+    the deck with an error before the run."""
     d = copy_examples(tmp_path, ["rt_tension"]) / "rt_tension"
     (d / "in.small").write_text(f'variable spec index rt_small\nvariable tool_args index "{SMALL}"\n'
                                 "include in.rt_tension\n")
     p = subprocess.run([LMP, "-in", "in.small", "-var", *var], cwd=d, capture_output=True, text=True,
                        timeout=120, stdin=subprocess.DEVNULL)
-    assert p.returncode != 0 and f"WOODBEAM: ERROR: {text}" in p.stdout, p.stdout[-2000:]
+    assert p.returncode != 0 and f"ERROR: {text}" in p.stdout, p.stdout[-2000:]
     assert not list((d / "out").glob("nodes.*.dump"))
 
 
 def test_nail_frames(tmp_path):
-    """The nail deck (one run in chunks of `run every`): within the budget, first and final
-    state, the same steps in the three families; its run ends off a decision step (r_max
-    90.1: 27 531 steps), where the chunk section has nothing to decide."""
+    """The nail deck: within the budget, first and final state, the same steps in the three
+    families; its run ends off a decision step (r_max 90.1: 27 531 steps), the final frame
+    written there by the deck."""
     d = copy_examples(tmp_path, ["nail"]) / "nail"
     (d / "in.small").write_text('variable spec index nail_small\nvariable tool_args index "--length 0.5 --width 0.5"\n'
                                 "variable r_max index 90.1\nvariable rate index 4\ninclude in.nail\n")

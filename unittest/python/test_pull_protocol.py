@@ -1,11 +1,10 @@
-"""The pull protocols of the tension decks (examples/common/pull_protocol.lmp), on a small
-notched RT specimen with the examples' own deck.
+"""The pull protocols of the tension decks (examples/common/tension.lmp: fix beam/load), on a
+small notched RT specimen with the examples' own deck.
 
-constant: the velocity of every chunk is vel (1 - cos(pi t/t_ramp))/2 at the chunk's
-midpoint, then vel (the formula re-derived here). adaptive: the velocity rises to
-fast x vel, brakes once, by a raised cosine over t_brake (no step larger than the
-cosine's steepest slope allows), to vel, before the first wall breaks (the criticality
-said so in time), and stays at vel; an unknown protocol is an ERROR.
+constant: the pulled loading point moves at vel (1 - cos(pi t/t_ramp))/2, then vel: its
+displacement (the CSV) is the integral of that velocity, re-derived here, to the bound of
+the steps' discretisation (vel dt); static: from the static pre-load's displacement on at
+vel from the first step; an unknown protocol is an ERROR.
 """
 import math
 import os
@@ -41,8 +40,8 @@ def run(root, name, files=None, np_=1, **var):
     return p, log, d
 
 
-def velocities(log):
-    return np.array([float(m) for m in re.findall(r"^velocity right set ([-+.eE0-9]+) 0\.0 0\.0$", log, re.M)])
+def csv(d):
+    return np.genfromtxt(d / "out" / "small_load_displacement.csv", delimiter=",", names=True)
 
 
 @pytest.fixture(scope="module")
@@ -54,36 +53,30 @@ def root(tmp_path_factory):
 
 
 def test_constant_follows_the_ramp(root):
-    p, log, _ = run(root, "constant", protocol="constant", t_ramp=5.0, nsteps_max=20 * CHUNK)
+    t_ramp = 5.0
+    p, log, d = run(root, "constant", protocol="constant", t_ramp=t_ramp, nsteps_max=20 * CHUNK)
     assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
-    v = velocities(log)
-    t = (np.arange(len(v)) + 0.5) * CHUNK * DT
-    ref = VEL * np.where(t < 5.0, 0.5 * (1.0 - np.cos(np.pi * t / 5.0)), 1.0)
-    assert len(v) == 20
-    np.testing.assert_allclose(v, ref, rtol=1e-12, atol=1e-15)
+    disp = csv(d)["disp_um"]
+    t = np.arange(len(disp)) * 100 * DT                 # a CSV row every 100 steps
+    ref = np.where(t < t_ramp, VEL * (0.5 * t - t_ramp / (2 * math.pi) * np.sin(math.pi * t / t_ramp)),
+                   VEL * (t - 0.5 * t_ramp))
+    assert len(disp) == 20 * CHUNK // 100 + 1
+    np.testing.assert_allclose(disp, ref, rtol=0, atol=VEL * DT)
 
 
-def test_adaptive_brakes_smoothly_before_the_first_break(root):
-    fast, t_ramp, t_brake, vel = 4.0, 2.0, 2.0, 0.05
-    p, log, d = run(root, "adaptive", protocol="adaptive", fast=fast, t_ramp=t_ramp, t_brake=t_brake,
-                    crit_slow=0.7, vel=vel)
+def test_static_pulls_on_from_the_preload(root):
+    p, log, d = run(root, "static", protocol="static", es_target=0.5, nsteps_max=4 * CHUNK)
     assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
-    brakes = re.findall(r"^WOODBEAM: pull protocol adaptive: braking from (\S+) .* at step (\d+),", log, re.M)
-    assert len(brakes) == 1, brakes
-    v = velocities(log)
-    k0 = int(brakes[0][1]) // CHUNK                   # the first chunk of the braking
-    assert v.max() <= fast * vel * (1 + 1e-12) and v[:k0].max() > 2.0 * vel   # it did pull fast
-    dv_max = 0.5 * math.pi * (v[k0 - 1] - vel) * CHUNK * DT / t_brake
-    assert np.all(np.abs(np.diff(v[k0 - 1:])) <= dv_max * 1.01)             # smooth
-    assert np.all(np.diff(v[k0 - 1:]) <= 1e-15)                              # monotone
-    n_brake = math.ceil(t_brake / (CHUNK * DT))
-    np.testing.assert_allclose(v[k0 + n_brake + 1:], vel, rtol=1e-12)        # then vel to the end
-    ld = np.genfromtxt(d / "out" / "small_load_displacement.csv", delimiter=",", names=True)
-    first = int(np.argmax(ld["ruptures"] + ld["peels"] > 0)) * 100           # step of the first break (CSV every 100)
-    assert first > (k0 + n_brake) * CHUNK, (first, k0, n_brake)              # slow before damage starts
+    m = re.search(r"static pre-load to (\S+) \(criticality (\S+), target 0.5\)", p.stdout)
+    assert m, p.stdout[-3000:]
+    s_pre, crit = float(m.group(1)), float(m.group(2))
+    assert crit == pytest.approx(0.5, abs=0.01)         # fix beam/load's default ctol
+    disp = csv(d)["disp_um"]
+    t = np.arange(len(disp)) * 100 * DT
+    np.testing.assert_allclose(disp, s_pre + VEL * t, rtol=0, atol=VEL * DT + 1e-9 * s_pre)
 
 
 def test_unknown_protocol_is_an_error(root):
     p, log, _ = run(root, "bad", protocol="fastest", nsteps_max=CHUNK)
     assert p.returncode != 0
-    assert "ERROR: -var protocol must be adaptive, constant, elastic or static, not fastest" in p.stdout + log
+    assert "ERROR: -var protocol must be constant or static, not fastest" in p.stdout + log
