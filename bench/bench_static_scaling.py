@@ -56,7 +56,7 @@ import common  # noqa: E402
 REPO = common.REPO
 PY = "/usr/bin/python3"
 TOOL = REPO / "tools" / "woodspec_cli.py"
-SPEC_VARS = REPO / "examples" / "common" / "spec_vars.py"
+SPEC_VARS = REPO / "tools" / "woodspec" / "deck_vars.py"
 OUT_JSON = common.RESULTS / "bench_static_scaling.json"
 OUT_PNG = common.RESULTS / "bench_static_scaling.png"
 

@@ -96,7 +96,7 @@ def specimen(preset, name=None, args=(), workdir=None):
     if not (data.exists() and js.exists()):
         cmd = [PY, str(TOOL), preset, *map(str, args), "-o", str(data), "--json", str(js)]
         subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    vars_, spec_vars = data.with_suffix(".vars"), REPO / "examples" / "common" / "spec_vars.py"
+    vars_, spec_vars = data.with_suffix(".vars"), REPO / "tools" / "woodspec" / "deck_vars.py"
     if not vars_.exists() or vars_.stat().st_mtime < spec_vars.stat().st_mtime:    # the deck's variables
         subprocess.run([PY, str(spec_vars), str(js), str(vars_)], check=True)
     return data, json.loads(js.read_text())

@@ -117,9 +117,12 @@ def main(argv=None):
         a = ap.parse_args(argv)
     data = a.output or f"{a.preset}.data"
     js = a.json or (os.path.splitext(data)[0] + ".json")
+    dv = os.path.splitext(data)[0] + ".vars"    # the decks' include file: ${spec}.vars beside ${spec}.data
     try:
         if os.path.abspath(js) == os.path.abspath(data) or (a.png and os.path.abspath(a.png) in
                                                              (os.path.abspath(js), os.path.abspath(data))):
+            raise SpecimenError("output files must have different names")
+        if os.path.abspath(dv) == os.path.abspath(data):
             raise SpecimenError("output files must have different names")
         for path in (data, js, a.png):
             if path and not os.path.isdir(os.path.dirname(os.path.abspath(path))):
@@ -127,7 +130,7 @@ def main(argv=None):
         spec = build(params_from_args(a))
         for note in spec.meta["notes"]:
             print(f"{PROG}: note: {note}", file=sys.stderr)
-        write_outputs(spec, data, js, a.png)
+        write_outputs(spec, data, js, a.png, vars_path=dv)
     except SpecimenError as e:
         print(f"{PROG}: error: {e}", file=sys.stderr)
         return 2
@@ -135,7 +138,7 @@ def main(argv=None):
         print(f"{PROG}: error: {e.strerror or e}: {e.filename or ''}".rstrip(": "), file=sys.stderr)
         return 1
     c = spec.meta["counts"]
-    print(f"{PROG}: wrote {data} ({c['atoms']} atoms, {c['bonds']} bonds, {c['bond_types']} bond types), {js}"
+    print(f"{PROG}: wrote {data} ({c['atoms']} atoms, {c['bonds']} bonds, {c['bond_types']} bond types), {js}, {dv}"
           + (f", {a.png}" if a.png else ""))
     return 0
 

@@ -53,16 +53,25 @@ def atomic_outputs(paths):
                 os.unlink(tmp)
 
 
-def write_outputs(spec, data_path, json_path=None, png_path=None):
-    """Write the data file, JSON sidecar and optional PNG atomically."""
-    paths = [data_path] + [q for q in (json_path, png_path) if q]
+def write_outputs(spec, data_path, json_path=None, png_path=None, vars_path=None):
+    """Write the data file, JSON sidecar, the decks' include file of its variables
+    (deck_vars.py; needs the sidecar) and optional PNG atomically."""
+    if vars_path and not json_path:
+        raise ValueError("write_outputs: the deck variables need the JSON sidecar")
+    paths = [data_path] + [q for q in (json_path, vars_path, png_path) if q]
     with atomic_outputs(paths) as tmps:
         with open(tmps[0], "w") as fh:
             write_data(spec, fh)
         i = 1
         if json_path:
+            text = json_text(spec)
             with open(tmps[i], "w") as fh:
-                fh.write(json_text(spec))
+                fh.write(text)
+            i += 1
+        if vars_path:
+            from .deck_vars import deck_vars
+            with open(tmps[i], "w") as fh:
+                fh.write(deck_vars(json.loads(text), os.path.basename(json_path)))
             i += 1
         if png_path:
             from .plot import plot_specimen

@@ -96,7 +96,7 @@ def make_spec(root):
     """The small notched RT specimen in root: spec.data, spec.json, spec.vars."""
     subprocess.run(["/usr/bin/python3", str(REPO / "tools" / "woodspec_cli.py"), "rt", *TOOL_ARGS, "-o",
                     str(root / "spec.data"), "--json", str(root / "spec.json")], check=True, stdout=subprocess.DEVNULL)
-    subprocess.run(["/usr/bin/python3", str(REPO / "examples" / "common" / "spec_vars.py"), str(root / "spec.json"),
+    subprocess.run(["/usr/bin/python3", str(REPO / "tools" / "woodspec" / "deck_vars.py"), str(root / "spec.json"),
                     str(root / "spec.vars")], check=True)
 
 

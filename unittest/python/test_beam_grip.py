@@ -31,7 +31,7 @@ from rt_runs import differences, finish_rt, start_rt
 
 REPO = Path(__file__).resolve().parents[2]
 TOOL = REPO / "tools" / "woodspec_cli.py"
-SPEC_VARS = REPO / "examples" / "common" / "spec_vars.py"
+SPEC_VARS = REPO / "tools" / "woodspec" / "deck_vars.py"
 SMALL = ["--length", "0.8", "--width", "0.4", "--notch-depth", "0.1"]
 PY = "/usr/bin/python3"
 

@@ -63,7 +63,7 @@ def root(tmp_path_factory):
     subprocess.run(["/usr/bin/python3", str(REPO / "tools" / "woodspec_cli.py"), "rt", "--size", "default",
                     "--lattice", "paper", "--grips", "fix", *TOOL, "-o", "small.data"], cwd=r, check=True,
                    capture_output=True)
-    subprocess.run(["/usr/bin/python3", str(REPO / "examples" / "common" / "spec_vars.py"), "small.json",
+    subprocess.run(["/usr/bin/python3", str(REPO / "tools" / "woodspec" / "deck_vars.py"), "small.json",
                     "small.vars"], cwd=r, check=True)
     return r
 
@@ -218,7 +218,7 @@ def rt_default(tmp_path_factory):
     subprocess.run(["/usr/bin/python3", str(REPO / "tools" / "woodspec_cli.py"), "rt", "--size", "default",
                     "--lattice", "paper", "--grips", "fix", "-o", "small.data"], cwd=r, check=True,
                    capture_output=True)
-    subprocess.run(["/usr/bin/python3", str(REPO / "examples" / "common" / "spec_vars.py"), "small.json",
+    subprocess.run(["/usr/bin/python3", str(REPO / "tools" / "woodspec" / "deck_vars.py"), "small.json",
                     "small.vars"], cwd=r, check=True)
     return r
 

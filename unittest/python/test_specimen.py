@@ -549,8 +549,11 @@ def test_bad_arguments(args, tmp_path):
 def test_good_arguments_module_entry(tmp_path):
     r = run_cli(["nail", "--ring-width", "0.5", "-o", "n.data", "--json", "meta.json"], cwd=tmp_path, module=True)
     assert r.returncode == 0, r.stderr
-    assert sorted(os.listdir(tmp_path)) == ["meta.json", "n.data"]
+    assert sorted(os.listdir(tmp_path)) == ["meta.json", "n.data", "n.vars"]
     meta = json.loads((tmp_path / "meta.json").read_text())
+    from woodspec.deck_vars import deck_vars      # the decks' include file, from the sidecar
+    assert (tmp_path / "n.vars").read_text() == deck_vars(meta, "meta.json")
+    assert "variable nail_cx equal 750.0\n" in (tmp_path / "n.vars").read_text()
     assert meta["nail"]["center_um"] == [750.0, 750.0] and meta["loading_points"] is None
     assert meta["parameters"]["ring_width_mm"] == 0.5
 
