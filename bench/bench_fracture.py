@@ -51,7 +51,9 @@ COMMON = C.REPO / "examples" / "common"
 # the 75 us ramp at 1/4 rate. The variants of the removed deck protocols elastic and
 # adaptive (the linear pre-load through Python; the braking pull) are in bench/README.md's
 # history and git.
-REFERENCES = {"default": {"constant": "const_v0.025_dt0.0008"},
+REFERENCES = {"default": {"constant": "const_v0.025_dt0.0008",
+                          # the static start at 0.025 at 1/4 of its rate (the same static pre-load)
+                          "static_quarter": "static_sla_c0.95_v0.00625_dt0.0008"},
               "large": {"sla_quarter": "static_sla_c0.9_v0.005_dt0.0008",
                         "constant": "const_v0.01_dt0.0008",
                         "constant_ramp75": "const_v0.01_dt0.0008_ramp75"}}
@@ -86,6 +88,9 @@ VARIANTS = {
     "static_sla_c0.9_v0.02_dt0.0008": dict(protocol="static", es_target=0.9, es_breaks=8, vel=0.02, dt=0.0008),
     "static_sla_c0.9_v0.005_dt0.0008": dict(protocol="static", es_target=0.9, es_breaks=8, vel=0.005, dt=0.0008,
                                             nsteps_max=2000000),
+    "static_sla_c0.95_v0.025_dt0.0008": dict(protocol="static", es_target=0.95, es_breaks=8, vel=0.025, dt=0.0008),
+    "static_sla_c0.95_v0.00625_dt0.0008": dict(protocol="static", es_target=0.95, es_breaks=8, vel=0.00625,
+                                               dt=0.0008, nsteps_max=1000000),
 }
 # the variant that is the decks' default at this size (marked in the plot)
 DECK_DEFAULT = {"default": "static_sla_c0.95_v0.1_dt0.0008", "large": "static_sla_c0.9_v0.02_dt0.0008"}
