@@ -97,7 +97,7 @@ VARIANTS = {
                                                dt=0.0008, nsteps_max=1000000),
 }
 # the variant that is the decks' default at this size (marked in the plot)
-DECK_DEFAULT = {"default": "static_sla_c0.95_v0.1_dt0.0008", "large": "static_sla_c0.9_v0.02_dt0.0008"}
+DECK_DEFAULT = {"default": "static_sla_c0.95_v0.1_dt0.0008", "large": "static_sla_c0.99_v0.02_dt0.0008"}
 DECK_DEFAULT_TR = {"default": "const_v0.1_dt0.0008", "large": "const_v0.04_dt0.0008_ramp75"}
 
 

@@ -49,7 +49,7 @@ struct StaticPreload {
   // sequentially linear isolated breaks: at most breaks static breaks, each found at a
   // criticality in [1, 1 + btol] and broken statically when the lattice solved without
   // its walls stays below isolated (else the pre-load goes to target before that break)
-  int reuse = 30;             // cholesky: CG iterations with an earlier factor before refactorising
+  int reuse = -1;             // cholesky: CG iterations with an earlier factor before refactorising (-1: by cost)
   int breaks = 0;
   double btol = 0.002, isolated = 0.8;
 };

@@ -35,6 +35,7 @@ void StaticSolver::set_reuse(int) {}
 #include <petscao.h>
 #include <petscksp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -93,8 +94,22 @@ struct StaticSolver::Impl {
   // cholesky: a factor exists / is of the current values; reuse it as CG's preconditioner
   // for new values for up to reuse_its iterations (0: always refactorise)
   bool factored = false, factor_current = false;
-  int reuse_its = 30;
-  std::vector<double> xy;
+  int reuse_its = -1;    // -1: by the size (reuse_cap)
+  bool cg_failed = false;    // the last CG on an old factor did not converge: factorise the next one
+
+  // CG iterations on the old factor worth trying: as many as one factorisation costs, so
+  // that a CG stopped at the cap (and the matrix factorised) costs at most twice the time.
+  // The ratio of a factorisation to one application of the factor, measured on this
+  // package's 2D lattices (MUMPS, nested dissection; 1.3e5 unknowns: 0.16 s / 29 ms, 5.5;
+  // 3.0e6: 14.2 s / 0.68 s, 21), grows as 0.0366 n^0.425: a rule of the size (not of wall
+  // times), so that a run is reproducible
+  int reuse_cap() const
+  {
+    if (reuse_its >= 0) return reuse_its;
+    PetscInt n = 0;
+    MatGetSize(K, &n, nullptr);
+    return (int) std::min(200.0, std::floor(0.0366 * std::pow((double) n, 0.425)));
+  }  std::vector<double> xy;
 
   void destroy()
   {
@@ -251,18 +266,22 @@ SolveStats StaticSolver::solve(const double *bin, double *xout, double max_backw
   PC pc;
   check(KSPGetPC(m.ksp, &pc), "KSPGetPC");
   bool solved = false;
-  if (m.solver == "cholesky" && m.factored && !m.factor_current && m.reuse_its > 0) {
+  const int cap = m.reuse_cap();
+  const bool try_cg = !m.cg_failed;
+  m.cg_failed = false;
+  if (m.solver == "cholesky" && m.factored && !m.factor_current && cap >= 2 && try_cg) {
     // the last factor as the preconditioner of CG on the new values (a Newton step's
     // tangent, the lattice without a few walls: a small change), to a relative residual of
     // 1e-10 (Newton's outer loop sets the equilibrium's residual); refactorised if CG needs
     // more than reuse_its iterations
     check(KSPSetType(m.ksp, KSPCG), "KSPSetType");
     check(KSPSetReusePreconditioner(m.ksp, PETSC_TRUE), "KSPSetReusePreconditioner");
-    check(KSPSetTolerances(m.ksp, 1e-10, 0.0, PETSC_DEFAULT, m.reuse_its), "KSPSetTolerances");
+    check(KSPSetTolerances(m.ksp, 1e-10, 0.0, PETSC_DEFAULT, cap), "KSPSetTolerances");
     check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
     KSPConvergedReason reason;
     check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
     solved = reason > 0;
+    m.cg_failed = !solved;
     st.reused = solved;
   }
   if (m.solver == "cholesky" && !solved) {

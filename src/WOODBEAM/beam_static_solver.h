@@ -15,7 +15,9 @@
      cholesky  direct: KSPPREONLY + PCCHOLESKY by MUMPS (null pivot detection on: a
                singular stiffness is reported, not solved); the matrix of a later solve
                (Newton's next tangent) is solved by CG with that factor as preconditioner
-               while CG converges within set_reuse() iterations, else factorised again
+               while CG converges within set_reuse() iterations (by default as many as
+               a factorisation costs applications of the factor, by a rule of the size),
+               else factorised again
      gamg      KSPCG + PCGAMG, the three rigid modes of the plane (x, y, rotation) as
                near-null space, rtol 1e-10
      hypre     KSPCG + BoomerAMG, rtol 1e-10
@@ -73,7 +75,8 @@ class StaticSolver {
   // (backward error above max_backward_error).
   SolveStats solve(const double *b, double *x, double max_backward_error);
   // cholesky: solve new values by CG preconditioned with the last factor, refactorising
-  // when CG needs more than this many iterations (0: factorise every new matrix; default 30)
+  // when CG needs more than this many iterations (0: factorise every new matrix; -1, the
+  // default: a factorisation's cost in applications of the factor, 0.0366 n^0.425)
   void set_reuse(int iterations);
   // options given with the prefix that no solve has used (typos, unknown solvers)
   std::vector<std::string> unused_options() const;

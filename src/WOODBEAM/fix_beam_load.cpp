@@ -37,7 +37,7 @@ FixBeamLoad::FixBeamLoad(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rate(0.0), t_ramp(0.0), preload_target(0.0), ctol(0.01), drag_t(0.0),
     drag_r(0.0), drag_bit(0), halt_frac(0.25), halt_count(4), halt_every(500),
     solver_kind("cholesky"), newton_tol(1e-9), newton_max(25), nbreaks(0), btol(0.002),
-    isolated(0.8), checkpoint_every(0), reuse_its(30), brk(nullptr), bond(nullptr),
+    isolated(0.8), checkpoint_every(0), reuse_its(-1), brk(nullptr), bond(nullptr),
     phase(PHASE_NEW), s_pre(0.0), step_start(0), xh0(0.0), xp0(0.0), peak(0.0), nlow(0),
     nsolves(0.0), nnewton(0.0), load(0.0), load_held(0.0), disp(0.0), have_static_load(0),
     crit_static(0.0)
@@ -133,8 +133,13 @@ FixBeamLoad::FixBeamLoad(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (kw == "reuse") {
       need(1);
-      reuse_its = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (reuse_its < 0) error->all(FLERR, "Fix beam/load: reuse must be >= 0 (0: refactorise every solve)");
+      if (strcmp(arg[iarg + 1], "auto") == 0)
+        reuse_its = -1;
+      else {
+        reuse_its = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+        if (reuse_its < 0)
+          error->all(FLERR, "Fix beam/load: reuse must be auto or >= 0 (0: refactorise every solve)");
+      }
       iarg += 2;
     } else if (kw == "newton") {
       need(2);
