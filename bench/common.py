@@ -167,7 +167,7 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, thermo=1000, dump_e
                dump_buffer_no=True, damp_in_gear=True, beam_style="beam", var=None):
     """The fracture scene of the examples on a specimen: examples/common/tension.lmp
     (include) with -var style overrides, `steps` steps in one run with the timing
-    breakdown (chunk = nsteps_max = steps, run_post yes, no final files), and the
+    breakdown (halt_every = nsteps_max = steps: no stop at separation, run_post yes, no final files), and the
     benchmark's variants in an include file run before the first step (hook_run):
 
     thermo interval; dump_every=0 switches off the deck's three dumps, node_dump/beam_dump/
@@ -184,7 +184,7 @@ def scene_deck(data, spec, steps, *, brk=True, brk_nevery=1, thermo=1000, dump_e
     Deck variables ghost and newton_bond as in the examples."""
     lp = spec.get("loading_points")
     periodic = spec["box"].get("periodic", False)
-    v = dict(preset="bench", common=TENSION.parent, spec=Path(data).stem, nsteps_max=steps, chunk=steps, run_post="yes", final="no",
+    v = dict(preset="bench", common=TENSION.parent, spec=Path(data).stem, nsteps_max=steps, halt_every=steps, run_post="yes", final="no",
              dump_every=dump_every or steps, ghost=ghost, newton_bond=newton_bond, brk_every=brk_nevery)
     if periodic:
         v["boundary"] = '"p p p"'

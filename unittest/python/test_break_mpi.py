@@ -26,7 +26,7 @@ def run_case(root, np_, newton="on"):
     case.mkdir()
     env = dict(os.environ, **MPI_ENV)
     cmd = [LMP, "-in", "../common/tension.lmp", "-var", "preset", "rt", "-var", "spec", "small",
-           "-var", "tool_args", TOOL_ARGS, "-var", "nsteps_max", "20000", "-var", "chunk", "250",
+           "-var", "tool_args", TOOL_ARGS, "-var", "nsteps_max", "20000", "-var", "halt_every", "250",
            "-var", "t_ramp", "2.0", "-var", "dump_every", "100000", "-var", "newton_bond", newton,
            "-log", "log.lammps"]
     if np_ > 1:

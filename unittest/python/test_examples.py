@@ -413,7 +413,7 @@ def test_lattice_var(tmp_path):
     root = copy_examples(tmp_path, ["rt45_tension", "nail", "moduli"])
     d = root / "rt45_tension"
     (d / "in.small").write_text(f'variable tool_args index "{SMALL}"\nvariable nsteps_max index 200\n'
-                                "variable chunk index 100\ninclude in.rt45_tension\n")
+                                "variable halt_every index 100\ninclude in.rt45_tension\n")
     for deck, where in (("in.small", d), ("in.nail", root / "nail"), ("in.moduli", root / "moduli")):
         bad = subprocess.run([LMP, "-in", deck, "-var", "lattice", "pine", "-log", "none"], cwd=where,
                              capture_output=True, text=True, timeout=60, stdin=subprocess.DEVNULL)
@@ -442,7 +442,7 @@ def test_step_limit_is_simulated_time(tmp_path):
     root = copy_examples(tmp_path, ["rt45_tension"])
     d = root / "rt45_tension"
     (d / "in.small").write_text(f'variable tool_args index "{SMALL}"\nvariable t_max index 0.08\n'
-                                "variable chunk index 100\ninclude in.rt45_tension\n")
+                                "variable halt_every index 100\ninclude in.rt45_tension\n")
     for lattice, steps, dt in (("paper", 100, "0.0008"), ("spruce", 200, "0.0004")):
         proc = subprocess.run([LMP, "-in", "in.small", "-var", "lattice", lattice, "-log", "log.lammps"],
                               cwd=d, capture_output=True, text=True, timeout=300, stdin=subprocess.DEVNULL)

@@ -27,7 +27,7 @@ def run(root, name, files=None, np_=1, **var):
     d.mkdir()
     for f, text in (files or {}).items():
         (d / f).write_text(text)
-    args = dict(preset="rt", spec="small", tool_args=f'"{TOOL_ARGS}"', nsteps_max=60000, chunk=CHUNK,
+    args = dict(preset="rt", spec="small", tool_args=f'"{TOOL_ARGS}"', nsteps_max=60000, halt_every=CHUNK,
                 dump_every=10 ** 8, final="no", vel=VEL, dt=DT)
     args.update(var)
     cmd = ([MPIRUN, "--oversubscribe", "-np", str(np_)] if np_ > 1 else []) + [LMP, "-in", "../common/tension.lmp",
