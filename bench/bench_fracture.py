@@ -89,6 +89,9 @@ VARIANTS = {
     "static_sla_c0.9_v0.005_dt0.0008": dict(protocol="static", es_target=0.9, es_breaks=8, vel=0.005, dt=0.0008,
                                             nsteps_max=2000000),
     "static_sla_c0.99_v0.02_dt0.0008": dict(protocol="static", es_target=0.99, es_breaks=8, vel=0.02, dt=0.0008),
+    # the same with the old fixed cap of CG iterations on an old factor (fix beam/load reuse 30)
+    "static_sla_c0.99_v0.02_dt0.0008_reuse30": dict(protocol="static", es_target=0.99, es_breaks=8, vel=0.02,
+                                                    dt=0.0008, reuse=30),
     "static_sla_c0.97_v0.1_dt0.0008": dict(protocol="static", es_target=0.97, es_breaks=8, vel=0.1, dt=0.0008),
     "static_sla_c0.97_v0.02_dt0.0008": dict(protocol="static", es_target=0.97, es_breaks=8, vel=0.02, dt=0.0008),
     "static_sla_c0.95_v0.02_dt0.0008": dict(protocol="static", es_target=0.95, es_breaks=8, vel=0.02, dt=0.0008),
