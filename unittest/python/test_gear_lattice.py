@@ -290,3 +290,32 @@ def test_atom_sorting_keeps_the_trajectory(lmp):
     scale = max(abs(plain[i][0]) for i in plain)
     for col in range(6):
         assert max_err(srt, plain, col) <= 1e-12 * scale, col
+
+
+def test_weak_instability_warning_is_net_of_the_drag(lmp):
+    """The drag of keyword damp takes at least gamma/(2 m) dt per step off a mode's amplitude
+    (m the largest mass of the damped atoms; gamma_r/(2 I) for the rotations, I = m r^2/2,
+    the disc): fix gear's warning of the weak instability states the growth g(w dt) of the
+    Gear scheme (the eigenvalues here, numpy) less that drag, and gives none once the drag
+    exceeds g. The masses and radii are LAMMPS' own (compute property/atom)."""
+    probe = """compute pm all property/atom mass radius
+variable mr2 atom c_pm[1]*c_pm[2]^2
+compute mx all reduce max c_pm[1] v_mr2
+thermo_style custom step c_mx[1] c_mx[2]
+run 0 post no
+print "MASSES $(c_mx[1]:%.17g) $(c_mx[2]:%.17g)"
+"""
+    res, _ = lattice_run(lmp, 0.001, 0, extra=probe)
+    wmax = omega_max_bound(res)
+    mmax, mr2 = map(float, re.search(r"^MASSES (\S+) (\S+)$", res.text, re.M).groups())
+    dt, n = 0.4 / wmax, 10000
+    g = growth_per_step(0.4)
+    per_gamma = 0.5 * min(1.0 / mmax, 1.0 / (0.5 * mr2)) * dt     # drag per step per unit gamma
+    half = 0.5 * g / per_gamma                                      # takes off half of g
+    res, _ = lattice_run(lmp, dt, n, integ=f"gear damp {half!r} {half!r}", check=False)
+    warn = [ln for ln in res.text.splitlines() if ln.startswith("WARNING: Fix gear")]
+    assert warn and "weak instability" in warn[0], res.text[-2000:]
+    net = float(re.search(r"net of the drag ([0-9.eE+-]+) per step", warn[0]).group(1))
+    assert net == pytest.approx(0.5 * g, rel=5e-3)                  # printed with 3 digits
+    res, _ = lattice_run(lmp, dt, n, integ=f"gear damp {2.2 * half!r} {2.2 * half!r}", check=False)
+    assert not any("weak instability" in ln for ln in res.text.splitlines()), res.text[-2000:]
