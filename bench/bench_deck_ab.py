@@ -49,6 +49,7 @@ def run(s, large_seed=None):
         env["OMPI_MCA_pml"] = "ob1"
     else:
         cmd = ["mpirun", "-np", "2"] + cmd + ["-var", "size", "large", "-var", "seed", str(large_seed)]
+    common.prepare_deck(cmd, rt, env=env)
     t0 = time.monotonic()
     p = subprocess.run(cmd, cwd=rt, env=env, capture_output=True, text=True)
     wall = time.monotonic() - t0
@@ -60,7 +61,7 @@ def run(s, large_seed=None):
     spec = "rt_large" if large_seed is not None else "rt_default"
     return dict(wall_s=round(wall, 3), lammps_total_s=int(tw[1]) * 3600 + int(tw[2]) * 60 + int(tw[3]),
                 loop_s=round(sum(t for t, n in loops if n > 0), 3), steps=sum(n for _, n in loops),
-                summary=next(l for l in out.splitlines() if l.startswith("WOODBEAM: rt peak")).split(";")[0],
+                summary=next(l for l in reversed(out.splitlines()) if l.startswith("WOODBEAM: rt ")).split(";")[0],
                 loadavg=os.getloadavg()[0], csv=(rt / "out" / f"{spec}_load_displacement.csv").read_bytes(),
                 cracks=(rt / "out" / "cracks.final.dump").read_bytes())
 

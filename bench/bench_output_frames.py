@@ -59,6 +59,7 @@ def run_deck(tree, size, np_, steps=None):
     subprocess.run(["rm", "-rf", str(d / "out")], check=True)
     cmd = C.mpi_cmd(np_) + [C.find_lmp(), "-in", "in.rt_tension", *deck_args(size, steps),
                             "-log", "log.lammps", "-screen", "none"]
+    C.prepare_deck(cmd[len(C.mpi_cmd(np_)):], d)
     t0 = time.time()
     p = subprocess.run(cmd, cwd=d, env=C.mpi_env(), capture_output=True, text=True)
     wall = time.time() - t0

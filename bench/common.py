@@ -38,6 +38,19 @@ NODES_PER_MM2 = 2508.0      # default lattice (cell size 30 um, h/l 1.5, theta 1
 _SNAP = {}
 
 
+def prepare_deck(cmd, deck_dir, **kw):
+    """Make the specimen and out/ folder the deck of the lmp command cmd needs in deck_dir
+    (examples/common/prepare.py), outside a timed run; a tree of a revision before the
+    decks named them (no common/prepare.lmp) makes its own in the run."""
+    deck_dir = Path(deck_dir)
+    if not (deck_dir.parent / "common" / "prepare.lmp").is_file():
+        return
+    import sys
+    sys.path.insert(0, str(REPO / "examples" / "common"))
+    import prepare
+    prepare.ensure(cmd, deck_dir, **kw)
+
+
 def find_lmp():
     """The LAMMPS binary, copied with its liblammps.so.0 into WORK/bin-<sha> (once per
     process): the shared build cache may be relinked by someone else in the middle of a

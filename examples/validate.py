@@ -53,6 +53,7 @@ EX = Path(__file__).resolve().parent
 REPO = EX.parent
 sys.path.insert(0, str(EX / "common"))
 import crack_metrics  # noqa: E402
+import prepare  # noqa: E402
 import summary  # noqa: E402
 
 sys.path.insert(0, str(EX))
@@ -201,6 +202,7 @@ def run(cwd, deck, args=(), log="run.txt"):
     """One LAMMPS run in cwd; its record (run_record: command, commit, wall and CPU time)
     in cwd/run_info.json."""
     cmd = [LMP, "-in", deck, "-log", "log.lammps", *args]
+    prepare.ensure(cmd, cwd)      # the specimen first, outside the timed run
     with open(cwd / log, "w") as out:
         rc, wall, cpu = run_record.timed_call(cmd, cwd, out)
     run_record.write(cwd, cmd, commit(), rc, wall, cpu)

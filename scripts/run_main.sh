@@ -13,4 +13,8 @@ mkdir -p out
 "$BUILD/lmp" -in in.rt_tension -log out/log.lammps "$@" > out.screen 2>&1 || { tail -40 out.screen >&2; echo "WOODBEAM: run failed, see $PWD/out.screen" >&2; exit 1; }
 mv out.screen out/screen.txt
 grep "^WOODBEAM:" out/screen.txt
+# the post-processing the deck's last line names (plots, summary JSON), for the specimen
+# this run pulled: the newest run record (examples/common/run_record.lmp)
+spec=$(ls -t out/*_run.txt | head -1); spec=$(basename "$spec" _run.txt)
+/usr/bin/python3 ../common/summary.py tension "$spec" out --plot
 echo "WOODBEAM: outputs in $PWD/out (log.lammps, *_summary.json, *_load_displacement.csv/png, *_cracks.png, nodes/beams/cracks dumps for OVITO)"

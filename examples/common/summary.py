@@ -1,20 +1,21 @@
 #!/usr/bin/python3
-"""Results at a glance: the one summary of a WOODBEAM run (tension or nail deck).
+"""Results at a glance: the one summary of a WOODBEAM run (tension or nail deck), after it.
 
-usage: summary.py tension|nail SPEC OUTDIR [KEY=VALUE ...] [--include FILE] [--plot]
+usage: summary.py tension|nail SPEC OUTDIR [KEY=VALUE ...] [--plot]
 
-Reads OUTDIR/SPEC_load_displacement.csv (tension) or OUTDIR/SPEC_radius.csv (nail),
-writes OUTDIR/SPEC_summary.json and prints one line "WOODBEAM: ..." with the same
-numbers (3 significant digits), or with --include FILE writes a LAMMPS input that prints
-it (common/summary.lmp, the decks' last lines, includes it). KEY=VALUE pairs (preset,
-size, seed, width_um, depth_um, lammps_version, ...) go into the JSON as given by the
-deck (numbers as numbers). Paths are relative to the current directory (run_dir), the
-deck's.
+Reads OUTDIR/SPEC_load_displacement.csv (tension) or OUTDIR/SPEC_radius.csv (nail) and
+the run's parameters OUTDIR/SPEC_run.txt (KEY=VALUE: preset, size, seed, width_um,
+depth_um, lammps_version, ...; written by the deck, common/run_record.lmp), writes
+OUTDIR/SPEC_summary.json and prints one line "WOODBEAM: ..." with the same numbers (3
+significant digits). KEY=VALUE pairs on the command line override the run's. --plot
+draws the run's plots first (tension: plot_tension.py; nail: nail_metrics.py), in the
+same Python process. Paths are relative to the current directory (run_dir), the deck's.
 The plot titles of plot_tension.py and nail_metrics.py use headline() of the same dict.
 """
 import argparse
 import json
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -128,33 +129,46 @@ def line(s, json_path):
     return f"WOODBEAM: {name} {headline(s)}; {paths}"
 
 
+def run_record(path):
+    """The KEY=VALUE pairs of a run record (common/run_record.lmp), {} if there is none."""
+    path = Path(path)
+    if not path.is_file():
+        return {}
+    return dict(kv.split("=", 1) for kv in path.read_text().split() if "=" in kv)
+
+
+def plot(kind, spec, out):
+    """The run's plots: tension plot_tension.py, nail nail_metrics.py (from examples/nail)."""
+    if kind == "tension":
+        import plot_tension
+        plot_tension.main(spec, out)
+        return
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "nail"))
+    import nail_metrics
+    nail_metrics.main(".", out, spec)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("kind", choices=("tension", "nail"))
     ap.add_argument("spec", metavar="SPEC")
     ap.add_argument("out", metavar="OUTDIR")
     ap.add_argument("meta", nargs="*", metavar="KEY=VALUE")
-    ap.add_argument("--include", metavar="FILE", help="instead of printing the line, write FILE, a LAMMPS input "
-                    "that prints it (the decks include it: then the line follows LAMMPS' own buffered screen "
-                    "output and goes into the log)")
-    ap.add_argument("--plot", action="store_true", help="tension: first draw the run's plots (plot_tension.py, "
-                    "in this process: one Python start for both)")
+    ap.add_argument("--plot", action="store_true", help="first draw the run's plots (tension: plot_tension.py, "
+                    "nail: nail_metrics.py, in this process: one Python start for all)")
     a = ap.parse_args(argv)
     if any("=" not in m for m in a.meta):
         ap.error("metadata must be KEY=VALUE")
+    csv = Path(a.out) / (f"{a.spec}_load_displacement.csv" if a.kind == "tension" else f"{a.spec}_radius.csv")
+    if not csv.is_file():
+        ap.error(f"no {csv}: run the deck first (in this directory)")
     if a.plot:
-        if a.kind != "tension":
-            ap.error("--plot draws the plots of a tension run")
-        import plot_tension
-        plot_tension.main(a.spec, a.out)
-    s = (tension if a.kind == "tension" else nail)(a.spec, a.out, **dict(m.split("=", 1) for m in a.meta))
+        plot(a.kind, a.spec, a.out)
+    meta = {**run_record(Path(a.out) / f"{a.spec}_run.txt"), **dict(m.split("=", 1) for m in a.meta)}
+    s = (tension if a.kind == "tension" else nail)(a.spec, a.out, **meta)
     json_path = Path(a.out) / f"{a.spec}_summary.json"
     json_path.write_text(json.dumps(s, indent=1) + "\n")
-    text = line(s, json_path)
-    if a.include:
-        Path(a.include).write_text(f'print """{text}"""\n')
-    else:
-        print(text, flush=True)
+    print(line(s, json_path), flush=True)
 
 
 if __name__ == "__main__":

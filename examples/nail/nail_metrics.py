@@ -83,10 +83,15 @@ def plot(deck, out, spec="nail_default"):
     fig.savefig(Path(out) / "nail_cracks.png", dpi=130)
 
 
+def main(deck, out=None, spec="nail_default"):
+    """The measures (printed: a WOODBEAM: line and their JSON) and the picture."""
+    m = metrics(deck, out, spec)
+    plot(deck, out, spec)
+    print("WOODBEAM: " + describe(m))
+    print(json.dumps(m), flush=True)
+
+
 if __name__ == "__main__":
     if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
-    m = metrics(*sys.argv[1:])
-    plot(*sys.argv[1:])
-    print("WOODBEAM: " + describe(m))
-    print(json.dumps(m))
+    main(*sys.argv[1:])

@@ -31,14 +31,14 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-static constexpr int NRESTART = 9;
+static constexpr int NRESTART = 10;
 
 FixBeamLoad::FixBeamLoad(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rate(0.0), t_ramp(0.0), preload_target(0.0), ctol(0.01), drag_t(0.0),
     drag_r(0.0), drag_bit(0), halt_frac(0.25), halt_count(4), halt_every(500),
     solver_kind("cholesky"), newton_tol(1e-9), newton_max(25), nbreaks(0), btol(0.002),
     isolated(0.8), checkpoint_every(0), reuse_its(-1), brk(nullptr), bond(nullptr),
-    phase(PHASE_NEW), s_pre(0.0), step_start(0), xh0(0.0), xp0(0.0), peak(0.0), nlow(0),
+    phase(PHASE_NEW), s_pre(0.0), step_start(0), xh0(0.0), xp0(0.0), peak(0.0), disp_peak(0.0), nlow(0),
     nsolves(0.0), nnewton(0.0), load(0.0), load_held(0.0), disp(0.0), have_static_load(0),
     crit_static(0.0)
 {
@@ -168,7 +168,7 @@ FixBeamLoad::FixBeamLoad(LAMMPS *lmp, int narg, char **arg) :
 
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 9;
+  size_vector = 10;
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
@@ -294,7 +294,10 @@ void FixBeamLoad::measure(bool apply)
     load = -all[1];
     load_held = all[0];
   }
-  if (load > peak) peak = load;
+  if (load > peak) {
+    peak = load;
+    disp_peak = disp;
+  }
 }
 
 double FixBeamLoad::ramp_velocity() const
@@ -353,6 +356,7 @@ double FixBeamLoad::compute_vector(int n)
     case 6: return s_pre;
     case 7: return nsolves;
     case 8: return nnewton;
+    case 9: return disp_peak;
     default: return 0.0;
   }
 }
@@ -363,7 +367,7 @@ void FixBeamLoad::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
     const double list[NRESTART] = {(double) phase, s_pre, (double) step_start, xh0, xp0, peak,
-                                   (double) nlow, nsolves, nnewton};
+                                   (double) nlow, nsolves, nnewton, disp_peak};
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(list, sizeof(double), NRESTART, fp);
@@ -382,6 +386,7 @@ void FixBeamLoad::restart(char *buf)
   nlow = (int) list[6];
   nsolves = list[7];
   nnewton = list[8];
+  disp_peak = list[9];
   // a run separated before its restart was written pulls on if asked to
   if (phase == PHASE_SEPARATED) phase = PHASE_PULL;
 }

@@ -67,12 +67,13 @@ class FixBeamLoad : public Fix {
   std::vector<class FixBeamGrip *> grips;
 
   // state (restart): phase, the pull applied statically, the start step of the pull,
-  // the groups' mean x at the start, the peak load, the low-load checks in a row
+  // the groups' mean x at the start, the peak load and the displacement it had, the
+  // low-load checks in a row
   int phase;
   double s_pre;
   bigint step_start;
   double xh0, xp0;
-  double peak;
+  double peak, disp_peak;
   int nlow;
   double nsolves, nnewton;
   // outputs of the last step: pulled and held load, displacement

@@ -15,6 +15,8 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "tools"))
+sys.path.insert(0, str(REPO / "examples" / "common"))
+import prepare  # noqa: E402  (runs a deck, making its specimen first if it names one missing)
 
 
 def _env_from_build():
@@ -63,9 +65,10 @@ MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
            "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMPI_MCA_btl_vader_single_copy_mechanism": "none"}
 
 
-def copy_examples(tmp, folders):
-    """Scratch copy of examples/common and the input decks of ``folders`` under
-    tmp/examples, with tools/ linked beside it (the decks call ../../tools)."""
+def copy_examples(tmp, folders, specimens=False):
+    """Scratch copy of examples/common and the input decks of ``folders`` (``specimens``:
+    and their shipped specimens) under tmp/examples, with tools/ linked beside it (the
+    decks call ../../tools); no out/ folders (prepare.run makes them)."""
     dst = Path(tmp) / "examples"
     dst.mkdir()
     shutil.copytree(REPO / "examples" / "common", dst / "common",
@@ -74,6 +77,9 @@ def copy_examples(tmp, folders):
         (dst / f).mkdir()
         for p in (REPO / "examples" / f).glob("in.*"):
             shutil.copy(p, dst / f / p.name)
+        for p in (REPO / "examples" / f).glob("*_default.*") if specimens else ():   # the shipped ones
+            if p.suffix in (".data", ".json", ".vars"):
+                shutil.copy(p, dst / f / p.name)
     os.symlink(REPO / "tools", Path(tmp) / "tools")
     return dst
 
@@ -121,7 +127,8 @@ class LmpResult:
 
 
 def run_lmp(script, cwd, np=1, args=(), timeout=600, check=True, var=None):
-    """Run ``lmp`` on the input text ``script`` in directory ``cwd``."""
+    """Run ``lmp`` on the input text ``script`` in directory ``cwd`` (a deck that names its
+    specimen missing gets it made and runs again: examples/common/prepare.py)."""
     cwd = Path(cwd)
     (cwd / "in.test").write_text(script)
     cmd = [LMP, "-in", "in.test", "-log", "log.lammps"] + list(args)
@@ -131,8 +138,7 @@ def run_lmp(script, cwd, np=1, args=(), timeout=600, check=True, var=None):
     if np > 1:
         env.update(MPI_ENV)
         cmd = [MPIRUN, "-np", str(np), "--oversubscribe"] + cmd
-    proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env,
-                          stdin=subprocess.DEVNULL)
+    proc = prepare.run(cmd, cwd, timeout=timeout, env=env)
     res = LmpResult(proc, cwd)
     if check and proc.returncode != 0:
         raise AssertionError(f"lmp failed (rc={proc.returncode}):\n{res.text[-4000:]}")

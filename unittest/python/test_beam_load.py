@@ -175,8 +175,15 @@ def test_ramp_and_stop_at_separation(root):
     rate, t_ramp = 0.2, 2.0
     deck = HEAD + f"fix load all beam/load held left pulled right rate {rate} ramp {t_ramp}\n" + THERMO + \
         "variable vx equal vx[${lp_right}]\nfix v all print 100 \"$(step) ${vx}\" file v.txt screen no\n" \
-        "run 100000\n"
+        "fix pk all print 1 \"$(f_load[1]:%.17g) $(f_load[2]:%.17g) $(f_load[5]:%.17g) $(f_load[10]:%.17g)\" " \
+        "file peak.txt screen no\nrun 100000\n"
     out, d = run(root, "ramp", deck)
+    # outputs 5 and 10: the largest load of every step so far (from 0, before the pull) and
+    # the displacement it had
+    disp, load, peak, disp_peak = np.loadtxt(d / "peak.txt", comments="#", unpack=True)
+    i = int(np.argmax(load))
+    assert (peak[-1], disp_peak[-1]) == (load[i], disp[i]) and peak[-1] > 0.0
+    np.testing.assert_array_equal(peak, np.maximum.accumulate(np.maximum(load, 0.0)))
     step, v = np.loadtxt(d / "v.txt", comments="#", unpack=True)
     t = step * 0.0008
     ref = np.where(t < t_ramp, 0.5 * rate * (1 - np.cos(math.pi * t / t_ramp)), rate)
@@ -273,9 +280,10 @@ def test_a_killed_run_resumes_from_its_checkpoint(rt_default):
     head = HEAD.replace("fix brk lattice", gauge)
     fix = "fix load all beam/load held left pulled right rate 0.1 preload 0.95 drag 10 10 lattice checkpoint 500 ckpt\n"
     tail = THERMO.replace("thermo 500", "thermo 100") + "thermo_modify flush yes\nrun 100000\n" \
-        "write_dump all local broken.dump f_brk[3] f_brk[4] modify sort 1\n"
+        "write_dump all local broken.dump f_brk[3] f_brk[4] modify sort 1\nprint \"DISP_PEAK $(f_load[10]:%.17g)\"\n"
     out, d = run(rt_default, "whole", head + fix + tail)
     peak_whole = thermo(out)[-1][5]
+    disp_peak_whole = float(re.search(r"^DISP_PEAK (\S+)", out, re.M)[1])
     ev_whole = np.loadtxt(d / "broken.dump", skiprows=9, ndmin=2)
     # the same run, killed once it has broken walls
     k = rt_default / "killed"
@@ -306,6 +314,7 @@ def test_a_killed_run_resumes_from_its_checkpoint(rt_default):
     assert len(ev) == len(ev_whole) > 10
     assert {tuple(r) for r in ev.astype(int)} == {tuple(r) for r in ev_whole.astype(int)}
     np.testing.assert_allclose(thermo(out2)[-1][5], peak_whole, rtol=1e-9)
+    np.testing.assert_allclose(float(re.search(r"^DISP_PEAK (\S+)", out2, re.M)[1]), disp_peak_whole, rtol=1e-9)
 
 
 def test_the_tension_deck_with_grip_fix_and_tie_bonds(tmp_path):

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import LMP, MPI_ENV, MPIRUN, REPO
+from conftest import LMP, MPI_ENV, MPIRUN, REPO, prepare
 from woodspec import events as E
 from woodspec.lammps_io import read_events
 
@@ -31,7 +31,7 @@ def run_case(root, np_, newton="on"):
            "-log", "log.lammps"]
     if np_ > 1:
         cmd = [MPIRUN, "-np", str(np_), "--oversubscribe"] + cmd
-    p = subprocess.run(cmd, cwd=case, capture_output=True, text=True, env=env, timeout=600,
+    p = prepare.run(cmd, cwd=case, capture_output=True, text=True, env=env, timeout=600,
                        stdin=subprocess.DEVNULL)
     assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
     ld = np.genfromtxt(case / "out" / "small_load_displacement.csv", delimiter=",", names=True)

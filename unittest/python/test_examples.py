@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import LMP, REPO, copy_examples
+from conftest import LMP, REPO, copy_examples, prepare
 
 EX = REPO / "examples"
 sys.path.insert(0, str(EX / "common"))
@@ -38,7 +38,7 @@ TENSION = ["rt", "tr", "rt45"]
 
 
 def _run(cwd, deck, timeout=240):
-    proc = subprocess.run([LMP, "-in", deck, "-log", "log.lammps"], cwd=cwd, capture_output=True,
+    proc = prepare.run([LMP, "-in", deck, "-log", "log.lammps"], cwd=cwd, capture_output=True,
                           text=True, timeout=timeout, stdin=subprocess.DEVNULL)
     text = proc.stdout + proc.stderr
     assert proc.returncode == 0, text[-4000:]
@@ -91,26 +91,41 @@ def tension_runs(tmp_path_factory):
 def test_tension_outputs(cfg, tension_runs):
     d, text = tension_runs[cfg]
     spec = f"{cfg}_small"
+    _check_summary(d, text, spec, cfg)       # the post-processing draws the plots
     for f in [f"{spec}.data", f"{spec}.json", f"out/{spec}_load_displacement.csv",
               f"out/{spec}_load_displacement.png", f"out/{spec}_cracks.png", "out/nodes.final.dump",
               "out/cracks.final.dump", f"out/{spec}.restart", "out/nodes.0.dump", "out/beams.0.dump"]:
         assert (d / f).is_file() and (d / f).stat().st_size > 0, f
-    _check_summary(d, text, spec, cfg)
+
+
+def _summarise(d, kind, spec):
+    """The post-processing the decks name in their last line: summary.py KIND SPEC out
+    --plot in the run's directory (the copy's examples/common); its stdout."""
+    last = [l for l in (d / "log.lammps").read_text().splitlines() if l.startswith("WOODBEAM:")][-1]
+    cmd = f"/usr/bin/python3 ../common/summary.py {kind} {spec} out --plot"
+    assert last.endswith(cmd), last
+    p = subprocess.run(cmd.split(), cwd=d, capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
+    assert p.returncode == 0, p.stdout + p.stderr
+    return p.stdout
 
 
 def _check_summary(d, text, spec, name):
-    """The last line of the run is the summary (examples/common/summary.py); its numbers, the
-    JSON beside the CSV and the CSV agree: peak = row of the largest load, nominal stress =
-    load / (specimen width x depth) of the specimen tool's JSON, counts = last row."""
+    """The last line of the run is the deck's result (printed by LAMMPS: in the log), naming
+    the post-processing; summary.py's line (examples/common/summary.py), the JSON beside the
+    CSV and the CSV agree: peak = row of the largest load, nominal stress = load /
+    (specimen width x depth) of the specimen tool's JSON, counts = last row; the deck's
+    figures (fix beam/load's every-step peak, fix beam/break's counts) match them."""
     import json
     import re
     sys.path.insert(0, str(EX / "common"))
     from summary import sig3
     lines = text.strip().splitlines()
-    last = [l for l in lines if l.startswith("WOODBEAM:")][-1]
-    # printed by LAMMPS itself: after its last output, and in the log
-    assert lines[-2:] == [last, lines[-1]] and lines[-1].startswith("Total wall time"), lines[-3:]
-    assert last in (d / "log.lammps").read_text().splitlines()
+    deck = [l for l in lines if l.startswith("WOODBEAM:")][-1]
+    assert lines[-2:] == [deck, lines[-1]] and lines[-1].startswith("Total wall time"), lines[-3:]
+    assert deck in (d / "log.lammps").read_text().splitlines()
+    kind = "nail" if name == "nail" else "tension"
+    post = _summarise(d, kind, spec)
+    last = [l for l in post.splitlines() if l.startswith("WOODBEAM:")][-1]
     s = json.loads((d / "out" / f"{spec}_summary.json").read_text())
     meta = json.loads((d / f"{spec}.json").read_text())
     assert (s["spec"], s["seed"], s["lammps_version"]) == (spec, 4711, lammps_version_number())
@@ -124,6 +139,9 @@ def _check_summary(d, text, spec, name):
         rad = np.genfromtxt(d / s["csv"], delimiter=",", names=True)
         assert (s["radius_um"], s["ruptures"], s["peels"]) == (rad["radius_um"][-1], rad["ruptures"][-1], rad["peels"][-1])
         assert f"final radius {sig3(s['radius_um'])} um, {s['ruptures']} ruptures, {s['peels']} peels;" in last
+        m = re.search(r"^WOODBEAM: nail (\S+): final radius (\S+) um; (\d+) ruptures, (\d+) peels; ", deck)
+        assert m and m[1] == s["size"], deck
+        assert float(m[2]) == pytest.approx(s["radius_um"], abs=0.05) and (int(m[3]), int(m[4])) == (s["ruptures"], s["peels"])
         return s
     ld = np.genfromtxt(d / s["csv"], delimiter=",", names=True)
     ip = np.flatnonzero(ld["load_nN"] == ld["load_nN"].max())[0]
@@ -136,6 +154,11 @@ def _check_summary(d, text, spec, name):
     assert m, last
     assert m.groups() == (sig3(s["peak_stress_MPa"]), sig3(s["disp_at_peak_um"]), str(s["ruptures"]), str(s["peels"]))
     assert len(re.sub(r"[-.]|^0\.0*", "", m.group(1))) == 3      # 3 significant digits
+    # the deck's line: the end state, the pull of the CSV's last row or later (the CSV has a
+    # row every 100 steps), its counts at the run's end
+    m = re.search(r": pulled to (\S+) um, (\d+) ruptures, (\d+) peels; the peak, plots and summary: ", deck)
+    assert m, deck
+    assert float(m[1]) >= ld["disp_um"][-1] - 5e-5 and (int(m[2]), int(m[3])) >= (s["ruptures"], s["peels"])
     return s
 
 
@@ -385,14 +408,14 @@ def test_rt45_rings_inward(tmp_path):
     d = root / "rt45_tension"
     (d / "in.small").write_text(f'variable tool_args index "{SMALL}"\nvariable nsteps_max index 1000\n'
                                 "include in.rt45_tension\n")
-    bad = subprocess.run([LMP, "-in", "in.small", "-var", "rings", "sideways", "-log", "none"], cwd=d,
+    bad = prepare.run([LMP, "-in", "in.small", "-var", "rings", "sideways", "-log", "none"], cwd=d,
                          capture_output=True, text=True, timeout=60, stdin=subprocess.DEVNULL)
     assert bad.returncode != 0
     assert "ERROR: -var rings must be outward or inward, got sideways" in bad.stdout + bad.stderr
     assert not list(d.glob("rt45*.data"))
     ratio = {}
     for rings, stem, growth in (("outward", "rt45_default", 45.0), ("inward", "rt45_inward_default", 225.0)):
-        proc = subprocess.run([LMP, "-in", "in.small", "-var", "rings", rings, "-log", "none"], cwd=d,
+        proc = prepare.run([LMP, "-in", "in.small", "-var", "rings", rings, "-log", "none"], cwd=d,
                               capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
         assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
         meta, s, w = _thickness_along(d, stem, 45.0)
@@ -415,12 +438,12 @@ def test_lattice_var(tmp_path):
     (d / "in.small").write_text(f'variable tool_args index "{SMALL}"\nvariable nsteps_max index 200\n'
                                 "variable halt_every index 100\ninclude in.rt45_tension\n")
     for deck, where in (("in.small", d), ("in.nail", root / "nail"), ("in.moduli", root / "moduli")):
-        bad = subprocess.run([LMP, "-in", deck, "-var", "lattice", "pine", "-log", "none"], cwd=where,
+        bad = prepare.run([LMP, "-in", deck, "-var", "lattice", "pine", "-log", "none"], cwd=where,
                              capture_output=True, text=True, timeout=60, stdin=subprocess.DEVNULL)
         assert "ERROR: -var lattice must be paper or spruce, got pine" in bad.stdout + bad.stderr, deck
         assert not list(where.glob("*.data")), deck
     for rings, stem in (("outward", "rt45_default_spruce"), ("inward", "rt45_inward_default_spruce")):
-        proc = subprocess.run([LMP, "-in", "in.small", "-var", "lattice", "spruce", "-var", "rings", rings,
+        proc = prepare.run([LMP, "-in", "in.small", "-var", "lattice", "spruce", "-var", "rings", rings,
                                "-log", "none"], cwd=d, capture_output=True, text=True, timeout=300,
                               stdin=subprocess.DEVNULL)
         text = proc.stdout + proc.stderr
@@ -444,7 +467,7 @@ def test_step_limit_is_simulated_time(tmp_path):
     (d / "in.small").write_text(f'variable tool_args index "{SMALL}"\nvariable t_max index 0.08\n'
                                 "variable halt_every index 100\ninclude in.rt45_tension\n")
     for lattice, steps, dt in (("paper", 100, "0.0008"), ("spruce", 200, "0.0004")):
-        proc = subprocess.run([LMP, "-in", "in.small", "-var", "lattice", lattice, "-log", "log.lammps"],
+        proc = prepare.run([LMP, "-in", "in.small", "-var", "lattice", lattice, "-log", "log.lammps"],
                               cwd=d, capture_output=True, text=True, timeout=300, stdin=subprocess.DEVNULL)
         text = proc.stdout + proc.stderr
         assert proc.returncode == 0, text[-3000:]
@@ -453,7 +476,57 @@ def test_step_limit_is_simulated_time(tmp_path):
         assert validate.stopped_early(d)
     (d / "log.lammps").write_text(text.replace(validate.STOPPED_EARLY, "WOODBEAM: separated"))
     assert not validate.stopped_early(d)
-    bad = subprocess.run([LMP, "-in", "in.small", "-var", "t_max", "0", "-log", "none"], cwd=d,
+    bad = prepare.run([LMP, "-in", "in.small", "-var", "t_max", "0", "-log", "none"], cwd=d,
                          capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
     assert ("WOODBEAM: ERROR: -var t_max 0 us at dt 0.0008 us gives nsteps_max 0: no step to run"
             in bad.stdout + bad.stderr)
+
+
+# ---------------------------------------------------------------- the decks' preparation
+def test_a_deck_names_what_it_lacks_and_runs_no_shell(tmp_path):
+    """Without its specimen and out/ folder a deck stops before read_data with one ERROR per
+    missing thing, each naming the command that makes it, and makes nothing itself;
+    prepare.py runs those commands (-var prepare_only yes: only the checks), after which
+    the checks pass. No deck of the run path calls shell (examples/moduli's relaxation
+    loop still does: not a fix beam/load deck)."""
+    root = copy_examples(tmp_path, ["rt_tension", "tr_tension", "rt45_tension", "nail"])
+    for f in [*(EX / "common").glob("*.lmp"), *EX.glob("*_tension/in.*"), EX / "nail" / "in.nail"]:
+        assert not re.search(r"^\s*\"?shell\b|\"shell ", f.read_text(), re.M), f
+    d = root / "rt_tension"
+    (d / "in.small").write_text(f'variable spec index rt_small\nvariable tool_args index "{SMALL}"\n'
+                                "include in.rt_tension\n")
+    cmd = [LMP, "-in", "in.small", "-log", "none", "-var", "prepare_only", "yes"]
+    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=60, stdin=subprocess.DEVNULL)
+    text = p.stdout + p.stderr
+    assert p.returncode != 0
+    assert prepare.commands(text) == [
+        f"/usr/bin/python3 ../../tools/woodspec_cli.py rt --size default --lattice paper --grips fix {SMALL}  "
+        "-o rt_small.data", "mkdir out"], text[-2000:]
+    assert not list(d.glob("rt_small.*")) and not (d / "out").exists()
+    p = prepare.run(cmd, d, timeout=120)
+    assert p.returncode == 0 and not prepare.commands(p.stdout), (p.stdout + p.stderr)[-2000:]
+    assert (d / "rt_small.data").is_file() and (d / "rt_small.vars").is_file() and (d / "out").is_dir()
+    # the shipped default specimens are what the decks' commands make (woodspec's output),
+    # to round-off: their last digits follow numpy's SIMD paths and the BLAS (the mean wall
+    # section peel_area in the .vars file moves by one ulp between AVX2 and AVX-512), so
+    # every number to 1e-12 relative, every other token exactly
+    for name in ("rt_tension", "tr_tension", "rt45_tension", "nail"):
+        deck = f"in.{name}"
+        fresh = tmp_path / f"fresh_{name}"
+        shutil.copytree(root / name, fresh / "examples" / name, ignore=shutil.ignore_patterns("*_default.*"))
+        (fresh / "examples" / "common").symlink_to(root / "common")
+        (fresh / "tools").symlink_to(REPO / "tools")
+        prepare.ensure([LMP, "-in", deck, "-log", "none"], fresh / "examples" / name, timeout=300)
+        shipped = [f for f in (REPO / "examples" / name).glob("*_default.*") if f.suffix in (".data", ".json", ".vars")]
+        assert len(shipped) == 3, shipped
+        for f in shipped:
+            _assert_same_tokens((fresh / "examples" / name / f.name).read_text(), f.read_text(), f.name)
+
+
+def _assert_same_tokens(a, b, where):
+    """The same text up to round-off: equal tokens, or numbers within 1e-12 relative."""
+    ta, tb = re.findall(r'[^\s,\[\]{}:"]+', a), re.findall(r'[^\s,\[\]{}:"]+', b)
+    assert len(ta) == len(tb), where
+    for x, y in zip(ta, tb):
+        if x != y:
+            assert float(x) == pytest.approx(float(y), rel=1e-12, abs=1e-300), (where, x, y)

@@ -16,7 +16,7 @@ import sys
 
 import pytest
 
-from conftest import LMP, MPIRUN, REPO, copy_examples, run_lmp
+from conftest import LMP, MPIRUN, REPO, copy_examples, run_lmp, prepare
 
 sys.path.insert(0, str(REPO / "bench"))
 import common as C  # noqa: E402
@@ -87,7 +87,7 @@ def test_tension_deck_equals_three_fixes(tmp_path):
             f"include ../common/{body}\n"
             f"write_dump all custom out/final_{name}.dump id x y vx vy omegaz fx fy tqz "
             "modify sort id format float %.17g\n")
-        p = subprocess.run([LMP, "-in", f"in.{name}", "-log", f"log.{name}"], cwd=d, capture_output=True,
+        p = prepare.run([LMP, "-in", f"in.{name}", "-log", f"log.{name}"], cwd=d, capture_output=True,
                            text=True, timeout=300, stdin=subprocess.DEVNULL)
         assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
         log = (d / f"log.{name}").read_text()

@@ -17,7 +17,7 @@ import subprocess
 
 import pytest
 
-from conftest import LMP, MPI_ENV, MPIRUN, copy_examples
+from conftest import LMP, MPI_ENV, MPIRUN, copy_examples, prepare
 
 SMALL = "--length 0.8 --width 0.4 --notch-depth 0.1"
 STEPS = 3000
@@ -48,7 +48,7 @@ def _run(d, np, ghost, extra=(), check=True):
     if np > 1:
         env.update(MPI_ENV)
         cmd = [MPIRUN, "-np", str(np), "--oversubscribe"] + cmd
-    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=300, env=env,
+    p = prepare.run(cmd, cwd=d, capture_output=True, text=True, timeout=300, env=env,
                        stdin=subprocess.DEVNULL)
     text = p.stdout + p.stderr
     log = d / f"log.{ghost}.{np}"

@@ -20,7 +20,7 @@ import warnings
 import numpy as np
 import pytest
 
-from conftest import LMP, MPI_ENV, MPIRUN, REPO, copy_examples
+from conftest import LMP, MPI_ENV, MPIRUN, REPO, copy_examples, prepare
 
 sys.path.insert(0, str(REPO / "tools"))
 from woodspec.lammps_io import read_dump, read_trajectory, trajectory_files  # noqa: E402
@@ -36,7 +36,7 @@ def _run(tmp, name, extra=(), np_=1):
     (d / "in.small").write_text(f'variable spec index rt_small\nvariable protocol index constant\n'
                                 f'variable tool_args index "{SMALL}"\ninclude in.rt_tension\n')
     cmd = ([MPIRUN, "--oversubscribe", "-np", str(np_)] if np_ > 1 else []) + [LMP, "-in", "in.small", *extra]
-    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=900, env={**os.environ, **MPI_ENV},
+    p = prepare.run(cmd, cwd=d, capture_output=True, text=True, timeout=900, env={**os.environ, **MPI_ENV},
                        stdin=subprocess.DEVNULL)
     assert p.returncode == 0 and "ERROR" not in p.stdout, p.stdout[-3000:]
     m = re.search(r"^WOODBEAM: frames: at most (\d+) per family .*, one per (\S+) of v_disp or (\S+) of v_frame_broken, "
@@ -136,7 +136,7 @@ def test_bad_frame_settings(tmp_path, var, text):
     d = copy_examples(tmp_path, ["rt_tension"]) / "rt_tension"
     (d / "in.small").write_text(f'variable spec index rt_small\nvariable tool_args index "{SMALL}"\n'
                                 "include in.rt_tension\n")
-    p = subprocess.run([LMP, "-in", "in.small", "-var", *var], cwd=d, capture_output=True, text=True,
+    p = prepare.run([LMP, "-in", "in.small", "-var", *var], cwd=d, capture_output=True, text=True,
                        timeout=120, stdin=subprocess.DEVNULL)
     assert p.returncode != 0 and f"ERROR: {text}" in p.stdout, p.stdout[-2000:]
     assert not list((d / "out").glob("nodes.*.dump"))
@@ -150,7 +150,7 @@ def test_nail_frames(tmp_path):
     (d / "in.small").write_text('variable spec index nail_small\nvariable tool_args index "--length 0.5 --width 0.5"\n'
                                 "variable r_max index 90.1\nvariable rate index 4\ninclude in.nail\n")
     (d / "nail_metrics.py").symlink_to(REPO / "examples" / "nail" / "nail_metrics.py")
-    p = subprocess.run([LMP, "-in", "in.small", "-var", "frames", "30"], cwd=d, capture_output=True, text=True,
+    p = prepare.run([LMP, "-in", "in.small", "-var", "frames", "30"], cwd=d, capture_output=True, text=True,
                        timeout=300, stdin=subprocess.DEVNULL)
     assert p.returncode == 0 and "ERROR" not in p.stdout, p.stdout[-3000:]
     steps = {f: [int(x.name.split(".")[1]) for x in trajectory_files(d / "out", f)] for f in FAMILIES}
@@ -159,3 +159,44 @@ def test_nail_frames(tmp_path):
     assert all(steps[f] == s for f in FAMILIES)
     final = read_dump(d / "out" / "nodes.final.dump")[0]
     assert np.array_equal(read_dump(d / "out" / "nodes.27531.dump")[0].data, final.data)
+
+
+FRAMES_HEAD = """units lj
+dimension 2
+atom_style atomic
+region box block 0 10 0 10 -0.5 0.5
+create_box 1 box
+create_atoms 1 random 4 12345 NULL overlap 1.0
+mass 1 1.0
+fix nve all nve
+variable load equal (step*0.01)^2
+variable broken equal 0.0
+"""
+FRAMES_FIX = "fix fr all beam/frames 10 budget 12 load v_load 1.0 broken v_broken 1.0\n" \
+    "fix pr all print 10 \"$(step) $(f_fr) $(f_fr[1]) $(f_fr[2]) $(f_fr[3]:%.17g)\" append frames.txt screen no\n"
+
+
+def test_frames_survive_restart(tmp_path):
+    """fix beam/frames' rule state (progress, spacing, frames used) is in the restart file:
+    a run split by write_restart / read_restart (the same fix again) writes its frames at the
+    same steps with the same outputs as the run in one piece, here across a doubling of the
+    spacing (the load grows as step^2 past the budget's share)."""
+    def lmp(d, text):
+        d.mkdir()
+        (d / "in.deck").write_text(text)
+        p = subprocess.run([LMP, "-in", "in.deck", "-log", "none"], cwd=d, capture_output=True, text=True,
+                           timeout=60, stdin=subprocess.DEVNULL)
+        assert p.returncode == 0, (p.stdout + p.stderr)[-2000:]
+        return np.loadtxt(d / "frames.txt")
+    whole = lmp(tmp_path / "whole", FRAMES_HEAD + FRAMES_FIX + "run 1000\n")
+    split = tmp_path / "split"
+    lmp(split, FRAMES_HEAD + FRAMES_FIX + "run 500\nwrite_restart half.restart\n")
+    (split / "in.rest").write_text("read_restart half.restart\nfix nve all nve\nvariable load equal (step*0.01)^2\n"
+                                   "variable broken equal 0.0\n" + FRAMES_FIX + "run 500\n")
+    p = subprocess.run([LMP, "-in", "in.rest", "-log", "none"], cwd=split, capture_output=True, text=True,
+                       timeout=60, stdin=subprocess.DEVNULL)
+    assert p.returncode == 0, (p.stdout + p.stderr)[-2000:]
+    rows = np.loadtxt(split / "frames.txt")
+    rows = rows[np.r_[True, np.diff(rows[:, 0]) > 0]]       # step 500 is printed by both runs
+    assert whole[-1, 3] >= 2.0 and whole[:, 1].sum() >= 5    # the spacing doubled; frames written
+    np.testing.assert_array_equal(rows, whole)

@@ -14,7 +14,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import LMP, MPI_ENV, MPIRUN, REPO
+from conftest import LMP, MPI_ENV, MPIRUN, REPO, prepare
 
 TOOL_ARGS = "--length 0.6 --width 0.3 --notch-depth 0.075 --notch-width 0.03"
 CHUNK, DT, VEL = 250, 0.0008, 0.1
@@ -27,15 +27,17 @@ def run(root, name, files=None, np_=1, **var):
     d.mkdir()
     for f, text in (files or {}).items():
         (d / f).write_text(text)
-    args = dict(preset="rt", spec="small", tool_args=f'"{TOOL_ARGS}"', nsteps_max=60000, halt_every=CHUNK,
+    args = dict(preset="rt", spec="small", nsteps_max=60000, halt_every=CHUNK,
                 dump_every=10 ** 8, final="no", vel=VEL, dt=DT)
     args.update(var)
-    cmd = ([MPIRUN, "--oversubscribe", "-np", str(np_)] if np_ > 1 else []) + [LMP, "-in", "../common/tension.lmp",
+    # woodspec options start with "-": in a wrapper deck, not on the command line
+    (d / "in.deck").write_text(f'variable tool_args index "{TOOL_ARGS}"\ninclude ../common/tension.lmp\n')
+    cmd = ([MPIRUN, "--oversubscribe", "-np", str(np_)] if np_ > 1 else []) + [LMP, "-in", "in.deck",
                                                                                "-log", "log.lammps"]
     for k, v in args.items():
         cmd += ["-var", k, str(v)]
-    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=900, stdin=subprocess.DEVNULL,
-                       env={**os.environ, **MPI_ENV})
+    p = prepare.run(cmd, cwd=d, capture_output=True, text=True, timeout=900, stdin=subprocess.DEVNULL,
+                    env={**os.environ, **MPI_ENV})
     log = (d / "log.lammps").read_text() if (d / "log.lammps").exists() else ""
     return p, log, d
 

@@ -99,6 +99,25 @@ def test_cli_line_and_json(tmp_path):
                         "dumps out/cracks.*.dump out/nodes.*.dump")
 
 
+def test_cli_reads_the_run_record(tmp_path):
+    """The deck's run record (common/run_record.lmp: out/SPEC_run.txt, KEY=VALUE) is the
+    summary's metadata; a KEY=VALUE on the command line overrides it."""
+    out = _tension_dir(tmp_path)
+    (out / "x_run.txt").write_text("preset=tr size=large seed=1234 p1=3.5 width_um=1200.0 lammps_version=20250204\n")
+    p = subprocess.run(["/usr/bin/python3", str(REPO / "examples" / "common" / "summary.py"), "tension", "x", "out",
+                        "seed=777"], cwd=tmp_path, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    s = json.loads((out / "x_summary.json").read_text())
+    assert (s["preset"], s["size"], s["seed"], s["p1"], s["lammps_version"]) == ("tr", "large", 777, 3.5, 20250204)
+    assert p.stdout.startswith("WOODBEAM: tr peak stress ")
+
+
+def test_cli_without_a_run(tmp_path):
+    p = subprocess.run(["/usr/bin/python3", str(REPO / "examples" / "common" / "summary.py"), "tension", "x", "out"],
+                       cwd=tmp_path, capture_output=True, text=True)
+    assert p.returncode != 0 and "no out/x_load_displacement.csv: run the deck first" in p.stderr
+
+
 def test_cli_bad_usage(tmp_path):
     p = subprocess.run(["/usr/bin/python3", str(REPO / "examples" / "common" / "summary.py"), "bend", "x", "out"],
                        cwd=tmp_path, capture_output=True, text=True)
