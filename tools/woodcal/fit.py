@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from woodspec.specimen import SpecimenError
+from woodspec.errors import SpecimenError
 
 from .model import KEYS, fit_params, ring_moduli, sizes_for_columns, with_values
 

@@ -8,7 +8,9 @@ import tempfile
 import numpy as np
 
 from . import lammps_io
+from .deck_vars import deck_vars
 from .lammps_io import read_data  # noqa: F401  (woodspec.read_data)
+from .plot import plot_specimen
 
 FMT = "%.10g"       # bond coefficients
 FMT_X = "%.12g"     # atoms (diameter, density, x, y) and box: 1e-8 um at 10 mm
@@ -69,10 +71,8 @@ def write_outputs(spec, data_path, json_path=None, png_path=None, vars_path=None
                 fh.write(text)
             i += 1
         if vars_path:
-            from .deck_vars import deck_vars
             with open(tmps[i], "w") as fh:
                 fh.write(deck_vars(json.loads(text), os.path.basename(json_path)))
             i += 1
         if png_path:
-            from .plot import plot_specimen
             plot_specimen(spec, tmps[i], fmt="png")

@@ -23,7 +23,10 @@ import math
 
 import numpy as np
 
-from .lattice import WALL_H, WALL_L, hex_rho_rel_valid_max
+from .errors import SpecimenError
+from .graded_walls import solve_ring_walls
+from .lattice import HexLattice, WALL_H, WALL_L, hex_rho_rel_valid_max
+from .rings import RingFunction
 
 
 @dataclass(frozen=True)
@@ -181,8 +184,6 @@ class GradedLattice:
 
 def graded_lattice_of(p):
     """The GradedLattice of resolved Params p (ring width: p.ring_width_mm) and the scale."""
-    from .lattice import HexLattice
-    from .rings import RingFunction
     lat = HexLattice.from_cell_size(p.cell_size_um, p.h_over_l, p.theta_deg)
     ring = RingFunction(p.rho_min, p.ring_a, p.ring_b, p.ring_c)
     return GradedLattice.from_params(lat, ring, RadialProfile(*p.radial_size_um), p.ring_width_mm * 1e3)
@@ -190,8 +191,6 @@ def graded_lattice_of(p):
 
 def validate_graded(p):
     """Checks of the graded cell shape (SpecimenError with a one-line message)."""
-    from .specimen import SpecimenError
-    from .rings import RingFunction
     if p.radial_size_um is None or len(p.radial_size_um) != 2 or not all(
             v is not None and math.isfinite(v) and v > 0 for v in p.radial_size_um):
         raise SpecimenError("radial cell sizes (earlywood, latewood) must be two positive numbers")
@@ -199,7 +198,6 @@ def validate_graded(p):
         raise SpecimenError("the graded cell shape follows the rings: it needs ring tilt 0")
     if max(p.radial_size_um) >= 0.5 * p.ring_width_mm * 1e3:
         raise SpecimenError(f"radial cell size {max(p.radial_size_um):g} um is not smaller than half a ring")
-    from .graded_walls import solve_ring_walls
     g, _ = graded_lattice_of(p)
     ring = RingFunction(p.rho_min, p.ring_a, p.ring_b, p.ring_c)
     xs = np.linspace(0.0, 1.0, 2001)

@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .errors import SpecimenError
 from .lattice import WALL_H, hex_thickness, offset_polygon_fraction
 
 RESIDUAL_TOL = 1e-13        # relative: the cells' fractions against their targets
@@ -137,7 +138,6 @@ def solve_ring_walls(g, ring, rho_c, max_iter=30):
     """RingWalls of the GradedLattice g with eq. 5 (ring) and wall density rho_c: Newton
     on cell_fraction(mu) = cell_targets. SpecimenError if it does not converge or a
     cell's void loses an edge."""
-    from .specimen import SpecimenError
     target = cell_targets(g, ring, rho_c)
     try:
         t0_h, t0_l = local_rule(g, ring, rho_c)

@@ -3,6 +3,7 @@ import numpy as np
 
 
 def plot_specimen(spec, path, fmt=None, dpi=200):
+    # matplotlib only when a picture is drawn: its import (~1 s) is not paid by every build
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

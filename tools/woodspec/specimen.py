@@ -9,6 +9,7 @@ import math
 
 import numpy as np
 
+from .errors import SpecimenError
 from .lattice import HexLattice, WALL_H, WALL_L, rotation
 from .rings import RingFunction, DEFAULT_RING, ring_position, calibrate
 
@@ -26,10 +27,6 @@ PRESETS = {
 }
 NOTCH_DEFAULT = (0.3, 0.05)   # depth, width (mm) at size "default"
 SIZE_FACTOR = {"default": 1.0, "large": 2.5}
-
-
-class SpecimenError(ValueError):
-    """Invalid specimen parameters (reported by the CLI as a one-line error)."""
 
 
 @dataclass

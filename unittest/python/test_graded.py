@@ -18,7 +18,7 @@ import woodspec as ws  # noqa: E402
 from woodspec.lattice import HexLattice, WALL_H, offset_polygon_fraction  # noqa: E402
 from woodspec.graded import GradedLattice  # noqa: E402
 from woodspec.graded_walls import cell_densities, cell_targets, local_rule, solve_ring_walls  # noqa: E402
-from woodspec.specimen import SpecimenError  # noqa: E402
+from woodspec.errors import SpecimenError  # noqa: E402
 from beamref.honeycomb import Honeycomb, periodic_stiffness  # noqa: E402
 from beamref.frame import periodic_frame_stiffness, specimen_stiffness  # noqa: E402
 
