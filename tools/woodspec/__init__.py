@@ -7,7 +7,12 @@ lattice model of soft-wood perpendicular to grain, Wittel et al.).
 """
 from .lattice import HexLattice, gibson_ashby_regular, WALL_H, WALL_L
 from .rings import RingFunction, DEFAULT_RING, calibrate, ring_position
-from .specimen import Params, Specimen, SpecimenError, Outline, build, quantise, prune, PRESETS, VERSION
+from .errors import SpecimenError
+from .params import Params, PRESETS, VERSION
+from .outline import Outline
+from .cutting import prune
+from .grading import quantise
+from .specimen import Specimen, build
 from .datafile import write_data, write_outputs, read_data, json_text
 
 __all__ = ["HexLattice", "gibson_ashby_regular", "WALL_H", "WALL_L", "RingFunction", "DEFAULT_RING",

@@ -1,11 +1,12 @@
 """Command line interface: ``woodspec_cli.py PRESET [options]`` or ``python3 -m woodspec``."""
 import argparse
-import math
 import os
 import sys
 
 from .rings import DEFAULT_RING, CALIB_B
-from .specimen import Params, PRESETS, SpecimenError, build, VERSION
+from .errors import SpecimenError
+from .params import Params, PRESETS, VERSION
+from .specimen import build
 from .datafile import write_outputs
 from .lattices import LATTICES, lattice_defaults
 

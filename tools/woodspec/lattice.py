@@ -16,6 +16,9 @@ import numpy as np
 
 WALL_H = 0  # wall kind codes
 WALL_L = 1
+# the frame convention, as the sidecar states it (both cell shapes)
+FRAME = ("R = lattice x1 (perpendicular to h walls), T = lattice x2 (along h walls); "
+         "R at angle beta to global x")
 
 # Walls of one period as (node_a, node_b, di, dj, kind): node_a of period (i, j)
 # is joined to node_b of period (i + di, j + dj).  Node basis, see HexLattice.basis.
