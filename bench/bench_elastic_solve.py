@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Time the steps of the elastic start's linear solve (tools/woodspec/elastic_start.py)
+"""Time the steps of the linear unit-pull solve (tools/beamref/linear_pull.py)
 on a specimen: read, assemble, order, factorise + solve both right-hand sides, and the
 same solve with SuperLU's default column order (COLAMD, partial pivoting) side by side.
 
@@ -15,9 +15,9 @@ import numpy as np
 import scipy.sparse.linalg as spla
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-from woodspec import elastic_start as es  # noqa: E402
+from beamref import linear_pull as es  # noqa: E402
+from beamref.nested_dissection import dof_order, node_order  # noqa: E402
 from woodspec.lammps_io import read_data  # noqa: E402
-from woodspec.nested_dissection import dof_order, node_order  # noqa: E402
 
 
 def main(argv=None):

@@ -11,33 +11,7 @@ whole periodic specimen (thousands of nodes) is solved directly.
 """
 import numpy as np
 
-
-def _global_stiffness_many(E, G, t, depth, d):
-    """(m, 6, 6) global element stiffnesses of beams with end-to-end vectors d (m, 2)."""
-    m = len(d)
-    E, G, t = (np.broadcast_to(np.asarray(v, float), (m,)) for v in (E, G, t))
-    L = np.hypot(d[:, 0], d[:, 1])
-    A, I = t * depth, depth * t ** 3 / 12.0
-    Phi = 12.0 * E * I / (G * A * L * L)
-    c = E * I / (L ** 3 * (1.0 + Phi))
-    a = E * A / L
-    K = np.zeros((m, 6, 6))
-    K[:, 0, 0] = K[:, 3, 3] = a
-    K[:, 0, 3] = K[:, 3, 0] = -a
-    kb = np.array([[12.0 + 0 * L, 6.0 * L, -12.0 + 0 * L, 6.0 * L],
-                   [6.0 * L, (4.0 + Phi) * L * L, -6.0 * L, (2.0 - Phi) * L * L],
-                   [-12.0 + 0 * L, -6.0 * L, 12.0 + 0 * L, -6.0 * L],
-                   [6.0 * L, (2.0 - Phi) * L * L, -6.0 * L, (4.0 + Phi) * L * L]]) * c
-    idx = [1, 2, 4, 5]
-    K[:, np.array(idx)[:, None], np.array(idx)[None, :]] = np.moveaxis(kb, -1, 0)
-    cx, cy = d[:, 0] / L, d[:, 1] / L
-    T = np.zeros((m, 6, 6))
-    for o in (0, 3):
-        T[:, o, o] = T[:, o + 1, o + 1] = cx
-        T[:, o, o + 1] = cy
-        T[:, o + 1, o] = -cy
-        T[:, o + 2, o + 2] = 1.0
-    return np.swapaxes(T, 1, 2) @ K @ T          # T^T K T (batched matmul: ~9x faster than einsum)
+from .element import global_stiffness_batch
 
 
 def _strain_rows(X):
@@ -65,7 +39,7 @@ def periodic_frame_stiffness(pos, beams, shift, t, area, E=1.0, G=None, depth=1.
     G = 0.5 * np.asarray(E, float) if G is None else G
     xi = pos[beams[:, 0]]
     xj = pos[beams[:, 1]] + np.asarray(shift, float)
-    Ke = _global_stiffness_many(E, G, t, depth, xj - xi)
+    Ke = global_stiffness_batch(E, G, t, depth, xj - xi)
     # z = (w_x, w_y, phi per node, e11, e22, g12); element dofs = Pm z
     Pm = np.zeros((m, 6, 9))
     Pm[:, :, :6] = np.eye(6)

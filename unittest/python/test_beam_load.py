@@ -7,7 +7,7 @@ notched RT specimen of woodspec, in a deck of its own (the fix's syntax, not the
   its ties' reaction on the pulled loading point is the fix's load (1e-9), and the
   criticality is the target within ctol.
 * The independent linear reference: at criticality 0.01 (strain ~1e-5, geometric
-  nonlinearity ~1e-5) the load per pull is the stiffness of tools/woodspec/elastic_start.py
+  nonlinearity ~1e-5) the load per pull is the stiffness of tools/beamref/linear_pull.py
   (the linear Timoshenko element of tools/beamref, scipy's solver) within 1e-4.
 * The decomposition: np 1, 2 and 4 give the same pre-loaded state (positions within
   1e-9 um) and, pulled on to separation, the same broken walls and peak.
@@ -122,7 +122,7 @@ def test_preload_is_the_corotational_equilibrium(root, drag):
 
 def test_small_preload_is_the_linear_reference(root):
     sys.path.insert(0, str(REPO / "tools"))
-    from woodspec.elastic_start import unit_pull
+    from beamref.linear_pull import unit_pull
     from woodspec.lammps_io import read_data
     import json
     data = read_data(root / "small.data")

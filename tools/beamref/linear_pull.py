@@ -1,52 +1,24 @@
-"""Linear elastic solve of a tension specimen for a unit pull: an independent reference of
-fix beam/load's static solves (the package's decks load through that fix).
+"""Linear elastic solve of a woodspec tension specimen for a unit pull: an independent
+reference of fix beam/load's static solves (the package's decks load through that fix;
+unittest/python/test_beam_load.py, bench/bench_elastic_solve.py).
 
-The specimen's beams (the data file's bonds, bond_style timoshenko coefficients
-E, w, depth, G: A = w depth, I = depth w^3 / 12) and, for ``--grips fix``, the ties of
-fix beam/grip (molecule 2 / 3 to the left / right loading point, the section of the
-tie bond types of the JSON sidecar) are assembled with the linear 2D Timoshenko
-element of tools/beamref (frame.py, element.py; the small-displacement limit of the corotational
+The specimen is given as read by woodspec.lammps_io.read_data (its data file) and its
+JSON sidecar (a dict). Its beams (the data file's bonds, bond_style timoshenko
+coefficients E, w, depth, G: A = w depth, I = depth w^3 / 12) and, for ``--grips fix``,
+the ties of fix beam/grip (molecule 2 / 3 to the left / right loading point, the section
+of the tie bond types of the JSON sidecar) are assembled with the linear 2D Timoshenko
+element (element.global_stiffness_batch; the small-displacement limit of the corotational
 bond). Boundary conditions of tension.lmp: the left loading point held in x, y, the
 right one moved by 1 in x with y held, both free to rotate; every node free in the
-plane. The result is per atom (ux, uy, theta) per unit pull displacement.
-
-``without_walls`` solves a damaged lattice: the walls fix beam/break broke (its crack
-dump, ``write_dump all local DUMP f_brk[*]``: ruptures and peels alike remove the wall)
-are left out of the data file's bonds.
+plane. The result is per atom (ux, uy, theta) per unit pull displacement. The sparse
+solve is SuperLU in a nested dissection order without pivoting (spd_solver).
 """
-import os
-import sys
-
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .events import ATOMS
-from .lammps_io import read_events
+from .element import global_stiffness_batch
 from .nested_dissection import dof_order, node_order
-
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from beamref.frame import _global_stiffness_many  # noqa: E402  (the independent element, vectorised)
-
-
-def without_walls(data, pairs):
-    """A copy of ``data`` without the bonds between the atom-ID pairs ``pairs`` ((n, 2),
-    either order; every pair must be a bond of the file: ValueError otherwise)."""
-    b = data.get("bonds", np.zeros((0, 4), np.int64))
-    key = lambda a, c: np.minimum(a, c).astype(np.int64) * (1 << 32) + np.maximum(a, c)  # noqa: E731
-    gone = np.unique(key(pairs[:, 0], pairs[:, 1])) if len(pairs) else np.zeros(0, np.int64)
-    kb = key(b[:, 2], b[:, 3])
-    hit = np.isin(kb, gone)
-    missing = np.setdiff1d(gone, kb[hit])
-    if len(missing):
-        raise ValueError(f"{len(missing)} broken walls are not bonds of the data file, e.g. atoms "
-                         f"{missing[0] >> 32} {missing[0] & 0xFFFFFFFF}")
-    return {**data, "bonds": b[~hit]}
-
-
-def broken_pairs(dump):
-    """(n, 2) atom IDs of the walls in a crack dump of fix beam/break (its last snapshot)."""
-    return read_events(dump)[:, ATOMS].astype(np.int64)
 
 
 def beams(data, meta):
@@ -82,7 +54,7 @@ def stiffness(data, meta, bm=None):
     ``bm`` (default: beams(data, meta))."""
     pos = data["atoms"][:, 5:7]
     i, j, E, G, w, depth = beams(data, meta) if bm is None else bm
-    Ke = _global_stiffness_many(E, G, w, depth, pos[j] - pos[i])
+    Ke = global_stiffness_batch(E, G, w, depth, pos[j] - pos[i])
     dof = np.concatenate([3 * i[:, None] + np.arange(3), 3 * j[:, None] + np.arange(3)], axis=1)
     rows = np.repeat(dof, 6, axis=1).ravel()
     cols = np.tile(dof, (1, 6)).ravel()

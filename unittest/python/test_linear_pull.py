@@ -1,4 +1,4 @@
-"""The Python sparse solver of tools/woodspec/elastic_start.py (nested dissection order,
+"""The Python sparse solver of tools/beamref/linear_pull.py (nested dissection order,
 SuperLU without pivoting, one refinement step), kept as an independent reference of the
 package's static solves (bench/bench_elastic_solve.py; the decks load through fix
 beam/load): against scipy's default solver within the perturbation bound of the two
@@ -12,14 +12,14 @@ from conftest import REPO  # noqa: F401  (puts tools/ on sys.path)
 def grid_frame(nx, ny, seed=3):
     """A perturbed square grid of beams (right and up neighbours) and its stiffness, with
     the 3 unknowns of node 0 held (SPD), for the solver tests."""
-    from beamref.frame import _global_stiffness_many
+    from beamref.element import global_stiffness_batch
     rng = np.random.default_rng(seed)
     ix, iy = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
     pos = np.column_stack([ix.ravel(), 0.7 * iy.ravel()]) + 0.2 * rng.random((nx * ny, 2))
     idx = np.arange(nx * ny).reshape(nx, ny)
     i = np.concatenate([idx[:-1].ravel(), idx[:, :-1].ravel()])
     j = np.concatenate([idx[1:].ravel(), idx[:, 1:].ravel()])
-    ke = _global_stiffness_many(1.0e4, 5.0e3, 0.05 + 0.1 * rng.random(len(i)), 1.0, pos[j] - pos[i])
+    ke = global_stiffness_batch(1.0e4, 5.0e3, 0.05 + 0.1 * rng.random(len(i)), 1.0, pos[j] - pos[i])
     dof = np.concatenate([3 * i[:, None] + np.arange(3), 3 * j[:, None] + np.arange(3)], axis=1)
     n = 3 * len(pos)
     import scipy.sparse as sp
@@ -37,8 +37,8 @@ def test_nested_dissection_solve_matches_superlu_default():
     bound, kappa = the max-norm condition number of A, computed here: ~2.6e9), whatever
     the CPU's rounding; a factor with fewer entries than COLAMD's."""
     import scipy.sparse.linalg as spla
-    from woodspec.elastic_start import spd_solver
-    from woodspec.nested_dissection import dof_order, node_order
+    from beamref.linear_pull import spd_solver
+    from beamref.nested_dissection import dof_order, node_order
     pos, i, j, K, free = grid_frame(40, 30)
     order = node_order(pos, i, j)
     assert np.array_equal(np.sort(order), np.arange(len(pos)))
@@ -70,7 +70,7 @@ def test_nested_dissection_solve_matches_superlu_default():
 def test_nested_dissection_separates_the_halves():
     """The top level of the dissection: the nodes ordered before the last separator split
     into two halves with no beam between them (each half ordered contiguously)."""
-    from woodspec.nested_dissection import node_order
+    from beamref.nested_dissection import node_order
     pos, i, j, K, free = grid_frame(40, 30)
     rank = np.empty(len(pos), np.int64)
     rank[node_order(pos, i, j)] = np.arange(len(pos))
@@ -86,8 +86,8 @@ def test_nested_dissection_separates_the_halves():
 
 def test_solver_rejects_a_singular_stiffness():
     """A node without any support or beam makes the stiffness singular: a clear error."""
-    from woodspec.elastic_start import spd_solver
-    from woodspec.nested_dissection import dof_order, node_order
+    from beamref.linear_pull import spd_solver
+    from beamref.nested_dissection import dof_order, node_order
     import scipy.sparse as sp
     pos, i, j, K, free = grid_frame(6, 5)
     n = K.shape[0]
