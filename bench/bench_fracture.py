@@ -99,14 +99,15 @@ VARIANTS = {
     "static_sla_c0.95_v0.00625_dt0.0008": dict(protocol="static", es_target=0.95, es_breaks=8, vel=0.00625,
                                                dt=0.0008, nsteps_max=1000000),
 }
-# the variant that is the decks' default at this size (marked in the plot)
+# the variant that is the decks' default at this size (marked in the plot): RT's deck
+# (in.rt_tension) starts static, TR and RT45 keep tension.lmp's ramped constant pull
 DECK_DEFAULT = {"default": "static_sla_c0.95_v0.1_dt0.0008", "large": "static_sla_c0.99_v0.02_dt0.0008"}
-DECK_DEFAULT_TR = {"default": "const_v0.1_dt0.0008", "large": "const_v0.04_dt0.0008_ramp75"}
+DECK_DEFAULT_CONSTANT = {"default": "const_v0.1_dt0.0008", "large": "const_v0.04_dt0.0008_ramp75"}
 
 
 def deck_default(preset, size):
-    """The variant that is the deck's default for this preset and size (TR keeps the constant pull)."""
-    return (DECK_DEFAULT_TR if preset == "tr" else DECK_DEFAULT)[size]
+    """The variant that is the deck's default for this preset and size (only RT starts static)."""
+    return (DECK_DEFAULT if preset == "rt" else DECK_DEFAULT_CONSTANT)[size]
 QUICK = ["const_v0.1_dt0.0016", "static_sla_c0.95_v0.1_dt0.0008"]
 
 
