@@ -403,10 +403,22 @@ def sec(r, name, field="avg"):
     return r["sections"].get(name, {}).get(field, 0.0)
 
 
+def command_line():
+    """The command that runs this process, the script relative to the repository."""
+    import shlex
+    import sys
+    argv = list(sys.argv) or [""]
+    try:
+        argv[0] = str(Path(argv[0]).resolve().relative_to(REPO))
+    except ValueError:
+        pass
+    return shlex.join([PY, *argv])
+
+
 def machine_info():
     info = dict(host=platform.node(), cpus=os.cpu_count(), python=platform.python_version(),
                 lmp=find_lmp(), lmp_source=_SNAP.get("orig"), liblammps_sha256_12=_SNAP.get("liblammps_sha"),
-                git_head=_git_head(), date=time.strftime("%Y-%m-%d %H:%M:%S"))
+                git_head=_git_head(), command=command_line(), date=time.strftime("%Y-%m-%d %H:%M:%S"))
     try:
         info["cpu_model"] = next(l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name"))
     except Exception:
