@@ -49,8 +49,8 @@ COMMON = C.REPO / "examples" / "common"
 # sequentially linear pre-load to 0.9, then 0.02) at 1/4 of its pull rate (the same static
 # pre-load, the damage phase at 0.005), the constant pull at 0.01, TR's constant pull with
 # the 75 us ramp at 1/4 rate. The variants of the removed deck protocols elastic and
-# adaptive (the linear pre-load through Python; the braking pull) are in bench/README.md's
-# history and git.
+# adaptive (the linear pre-load through Python; the braking pull) are in git's history;
+# their results stay in bench/results/ (not tabled in bench/README.md).
 REFERENCES = {"default": {"constant": "const_v0.025_dt0.0008",
                           # the static start at 0.025 at 1/4 of its rate (the same static pre-load)
                           "static_quarter": "static_sla_c0.95_v0.00625_dt0.0008"},

@@ -7,7 +7,7 @@ BUILD=${WOODBEAM_BUILD:-$ROOT/build}
 bash "$ROOT/scripts/build.sh"
 cd "$ROOT/examples/rt_tension"
 # one rank on this machine: Open MPI's ob1 messaging starts in 0.2 s, its default probes
-# for UCX networks first (0.4 s; bench/README.md "Main job"); the caller's choice wins
+# for UCX networks first (0.4 s; `lmp` on an empty input, timed by hand); the caller's choice wins
 export OMPI_MCA_pml=${OMPI_MCA_pml:-ob1}
 mkdir -p out
 "$BUILD/lmp" -in in.rt_tension -log out/log.lammps "$@" > out.screen 2>&1 || { tail -40 out.screen >&2; echo "WOODBEAM: run failed, see $PWD/out.screen" >&2; exit 1; }
