@@ -2,8 +2,9 @@
 """Plots of a WOODBEAM tension run: load-displacement curve and crack pattern.
 
 usage: plot_tension.py SPEC OUTDIR
-reads SPEC.data, SPEC.json, OUTDIR/SPEC_load_displacement.csv, OUTDIR/nodes.final.dump
-and OUTDIR/cracks.final.dump; writes OUTDIR/SPEC_load_displacement.png and
+reads SPEC.data, SPEC.json, OUTDIR/SPEC_load_displacement.csv (and the static pre-load's
+equilibria OUTDIR/SPEC_static.csv, from the unloaded state, if the run wrote them),
+OUTDIR/nodes.final.dump and OUTDIR/cracks.final.dump; writes OUTDIR/SPEC_load_displacement.png and
 OUTDIR/SPEC_cracks.png. The crack picture shades the intact walls by their thickness
 (grey, thin = light, thick = dark, with a colour bar): the annual rings show under the
 broken walls (red: rupture, blue: peeling), so one sees where in the ring a crack runs.
@@ -40,10 +41,28 @@ def new_figure(size):
     return fig, fig.add_subplot()
 
 
+def plot_static(ax, static, d):
+    """The pre-load's static equilibria (fix beam/load curve: pull, load, ..., walls broken
+    before it; from the unloaded state), one line of points per lattice (walls broken
+    statically so far), on the nominal stress of the run's CSV d."""
+    s = np.atleast_1d(np.genfromtxt(static, delimiter=",", names=True))
+    rows = np.abs(d["load_nN"]) > 0
+    k = float(np.median(d["stress_MPa"][rows] / d["load_nN"][rows])) if rows.any() else 0.0
+    for n, w in enumerate(np.unique(s["walls_broken"])):
+        sel = s["walls_broken"] == w
+        ax.plot(s["pull"][sel], k * s["load"][sel], "o-", color="tab:green", ms=3, lw=0.8,
+                label="static equilibria (fix beam/load)" if n == 0 else None)
+
+
 def plot_load(spec, out, title):
     d = np.genfromtxt(out / f"{spec}_load_displacement.csv", delimiter=",", names=True)
     fig, ax = new_figure((6, 4))
-    ax.plot(d["disp_um"], d["stress_MPa"], "k-")
+    static = out / f"{spec}_static.csv"
+    if static.is_file():
+        plot_static(ax, static, d)
+    ax.plot(d["disp_um"], d["stress_MPa"], "k-", label="pull (fix gear)")
+    ax.set_xlim(left=0.0)
+    ax.legend(loc="upper left", fontsize=8)
     ax.set_xlabel("displacement of the loading points (um)")
     ax.set_ylabel("nominal stress load/(width x depth) (MPa)")
     ax2 = ax.twinx()

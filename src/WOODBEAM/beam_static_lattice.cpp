@@ -425,7 +425,11 @@ int StaticLattice::newton(double ds, const StaticPreload &p, double &res)
     assemble(step, true);
     if (it > 0 || ds == 0.0) {
       res = residual(load, held);
-      if (res <= p.newton_tol) return it;
+      if (res <= p.newton_tol) {
+        newton_load = load;
+        newton_held = held;
+        return it;
+      }
     }
     if (it == p.newton_max) break;
     rhs(step, b);
@@ -506,14 +510,18 @@ bool StaticLattice::search(double goal, double lo, double hi, const StaticPreloa
   s_now = s;
   // the bracket of the equilibrium: from the segment's start (its criticality c0)
   slo = s0, clo = c0, shi = -1.0, chi = 0.0, side = 0, sp = s0, cp = c0;
-  for (int k = 0; k < 30; k++) {
+  auto record = [&]() {
     c = criticality();
+    out.curve.push_back({s_now, newton_load, newton_held, c, out.walls_broken});
+  };
+  for (int k = 0; k < 30; k++) {
+    record();
     if (c >= lo && c <= hi) return true;
     const double s_new = next(s_now, c);
     out.newton += newton(s_new - s_now, p, res);
     s_now = s_new;
   }
-  c = criticality();
+  record();
   return c >= lo && c <= hi;
 }
 
@@ -550,6 +558,14 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
   std::vector<double> q_seg, q_probe, q_solved;
   double s_seg = 0.0;
   get_state(q_seg);
+  // the curve of a lattice ends where it broke or where the pre-load stopped: the trial
+  // equilibria a search solved beyond are not on the path
+  auto trim = [&](int walls, double s_end) {
+    auto &cv = out.curve;
+    cv.erase(std::remove_if(cv.begin(), cv.end(),
+                            [&](const StaticPoint &q) { return q.walls == walls && q.pull > s_end; }),
+             cv.end());
+  };
   bool to_target = p.breaks == 0;
   while (!to_target) {
     // the next break: the criticality in [1, 1 + btol]
@@ -583,8 +599,10 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
     set_state(q_probe);
     brk->break_beams(cand);
     set_state(q_solved);
+    trim(out.walls_broken, s_now);
     out.static_breaks++;
     out.walls_broken += nall;
+    out.curve.push_back({s_now, newton_load, newton_held, cn, out.walls_broken});    // the probe's equilibrium
     get_state(q_seg);
     s_seg = s_now;
     c = cn;
@@ -602,6 +620,7 @@ StaticPreloadResult StaticLattice::preload(const StaticPreload &p, const std::st
   out.residual = residual(out.load, out.load_held);
   out.pull = s_now;
   out.criticality = c;
+  trim(out.walls_broken, s_now);
 
   // the quasi-static velocity field dq/ds at this state, and the static offset of its drag
   std::vector<double> us;

@@ -62,6 +62,15 @@ struct StaticBreakRecord {
   int isolated = 0;            // 1: broken statically; 0: the pre-load stopped before it
 };
 
+// one static equilibrium the pre-load solved, on the way to its state (the curve of fix
+// beam/load's keyword curve)
+struct StaticPoint {
+  double pull = 0.0;           // pull displacement
+  double load = 0.0, load_held = 0.0;    // x reactions, as in StaticPreloadResult
+  double criticality = 0.0;    // fix beam/break's there
+  int walls = 0;               // walls broken statically before it
+};
+
 struct StaticPreloadResult {
   double pull = 0.0;           // the pre-load's pull displacement
   double criticality = 0.0;    // fix beam/break's criticality there
@@ -73,6 +82,7 @@ struct StaticPreloadResult {
   int walls_broken = 0;        // walls they broke
   int avalanche = 0;           // 1: a break was not isolated (the pre-load stopped before it)
   std::vector<StaticBreakRecord> breaks;    // in the order found
+  std::vector<StaticPoint> curve;           // every equilibrium on the way, in the order solved
 };
 
 }    // namespace WoodBeam
@@ -116,6 +126,7 @@ class StaticLattice : protected Pointers {
   bool have_pattern = false;
   double mean_length = 1.0;
   int nsolves = 0, nfactor = 0;
+  double newton_load = 0.0, newton_held = 0.0;    // the reactions of newton()'s last equilibrium
 
   void collect_elements();
   void check_connected();

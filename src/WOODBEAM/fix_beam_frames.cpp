@@ -10,6 +10,7 @@
 #include "error.h"
 #include "input.h"
 #include "modify.h"
+#include "output.h"
 #include "update.h"
 #include "variable.h"
 
@@ -54,7 +55,7 @@ FixBeamFrames::FixBeamFrames(LAMMPS *lmp, int narg, char **arg) :
 
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = 4;
   global_freq = nevery;
   extscalar = extvector = 0;
   restart_global = 1;
@@ -115,11 +116,15 @@ double FixBeamFrames::compute_scalar()
   return frame_step == update->ntimestep ? 1.0 : 0.0;
 }
 
-// 1: frames written in the runs (first included), 2: spacing multiplier, 3: progress
+// 1: frames written in the runs (first included), 2: spacing multiplier, 3: progress,
+// 4: 1 if this LAMMPS has the package's dump styles (not when WOODBEAM is its plugin:
+// neither LAMMPS version loads dump styles from one; is_available() cannot say so, it
+// stops with an error for a style that is absent)
 double FixBeamFrames::compute_vector(int i)
 {
   if (i == 0) return state.used;
   if (i == 1) return state.m;
+  if (i == 3) return output->dump_map->count("custom/fast") && output->dump_map->count("beam") ? 1.0 : 0.0;
   return state.p_last;
 }
 

@@ -25,6 +25,7 @@
 #include "timer.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -140,6 +141,10 @@ FixBeamLoad::FixBeamLoad(LAMMPS *lmp, int narg, char **arg) :
         if (reuse_its < 0)
           error->all(FLERR, "Fix beam/load: reuse must be auto or >= 0 (0: refactorise every solve)");
       }
+      iarg += 2;
+    } else if (kw == "curve") {
+      need(1);
+      curve_file = arg[iarg + 1];
       iarg += 2;
     } else if (kw == "newton") {
       need(2);
@@ -391,6 +396,26 @@ void FixBeamLoad::restart(char *buf)
   if (phase == PHASE_SEPARATED) phase = PHASE_PULL;
 }
 
+/* ----------------------------------------------------------------------
+   keyword curve: the pre-load's static equilibria as CSV, from the unloaded state
+   (pull 0, no load), each lattice (walls broken statically so far) by its pull
+------------------------------------------------------------------------- */
+
+static void write_curve(Error *error, const char *id, const std::string &file,
+                        std::vector<WoodBeam::StaticPoint> pts)
+{
+  std::stable_sort(pts.begin(), pts.end(), [](const WoodBeam::StaticPoint &a, const WoodBeam::StaticPoint &b) {
+    return a.walls != b.walls ? a.walls < b.walls : a.pull < b.pull;
+  });
+  FILE *fp = fopen(file.c_str(), "w");
+  if (!fp)
+    error->one(FLERR, "Fix beam/load {}: cannot write the curve file {}: {}", id, file, utils::getsyserror());
+  fmt::print(fp, "pull,load,load_held,criticality,walls_broken\n0,0,0,0,0\n");
+  for (const auto &q : pts)
+    fmt::print(fp, "{:.17g},{:.17g},{:.17g},{:.17g},{}\n", q.pull, q.load, q.load_held, q.criticality, q.walls);
+  fclose(fp);
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixBeamLoad::static_preload()
@@ -437,6 +462,7 @@ void FixBeamLoad::static_preload()
     utils::logmesg(lmp, "WOODBEAM: fix beam/load {}: {} static breaks ({} walls){}\n", id,
                    r.static_breaks, r.walls_broken,
                    r.avalanche ? "; the next break was not isolated: pre-loaded before it" : "");
+  if (comm->me == 0 && !curve_file.empty()) write_curve(error, id, curve_file, r.curve);
   if (comm->me == 0)
     utils::logmesg(lmp,
                    "WOODBEAM: fix beam/load {}: static pre-load to {:.15g} (criticality {:.15g}, "

@@ -61,6 +61,7 @@ class FixBeamLoad : public Fix {
   int checkpoint_every;    // keyword checkpoint: restart files every this many steps
   int reuse_its;           // keyword reuse: CG iterations on an earlier factor
   std::string checkpoint_file;
+  std::string curve_file;  // keyword curve: the pre-load's static equilibria as CSV
 
   class FixBeamBreak *brk;
   class BondTimoshenko *bond;

@@ -9,14 +9,14 @@ from conftest import copy_examples, prepare
 SMALL = "--length 0.8 --width 0.4 --notch-depth 0.1"
 
 
-def start_rt(lmp, tmp, small=False, var=None):
-    """Start the RT deck unchanged (``small``: on the suite's small specimen; ``var``:
-    -var NAME VALUE pairs) in tmp/examples with ``lmp``; returns (process, run dir) for
-    ``finish_rt``, so that several runs go side by side."""
+def start_rt(lmp, tmp, small=False, var=None, head=""):
+    """Start the RT deck unchanged (``small``: on the suite's small specimen, after the
+    input lines ``head``; ``var``: -var NAME VALUE pairs) in tmp/examples with ``lmp``;
+    returns (process, run dir) for ``finish_rt``, so that several runs go side by side."""
     d = copy_examples(tmp, ["rt_tension"], specimens=not small) / "rt_tension"
     deck = "in.rt_tension"
     if small:
-        (d / "in.small").write_text(f'variable spec index rt_small\nvariable tool_args index "{SMALL}"\n'
+        (d / "in.small").write_text(head + f'variable spec index rt_small\nvariable tool_args index "{SMALL}"\n'
                                     "variable dump_every index 4000\ninclude in.rt_tension\n")
         deck = "in.small"
     args = [a for k, v in (var or {}).items() for a in ("-var", str(k), str(v))]

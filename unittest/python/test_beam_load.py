@@ -128,11 +128,19 @@ def test_small_preload_is_the_linear_reference(root):
     data = read_data(root / "small.data")
     meta = json.loads((root / "small.json").read_text())
     _, _, k_lin, _ = unit_pull(data, meta)
-    deck = HEAD + "fix load all beam/load held left pulled right rate 0.1 preload 0.01\n" + THERMO + "run 0\n"
-    out, _ = run(root, "linear", deck)
+    deck = HEAD + "fix load all beam/load held left pulled right rate 0.1 preload 0.01 curve curve.csv\n" + \
+        THERMO + "run 0\n"
+    out, d = run(root, "linear", deck)
     pre = preload_line(out)
     assert abs(pre["crit"] - 0.01) <= 0.01 * 0.01
     np.testing.assert_allclose(pre["load"] / pre["pull"], k_lin, rtol=1e-4)
+    # keyword curve: from the unloaded state, every equilibrium solved on the linear branch
+    c = np.genfromtxt(d / "curve.csv", delimiter=",", names=True)
+    assert c.dtype.names == ("pull", "load", "load_held", "criticality", "walls_broken")
+    assert tuple(c[0]) == (0, 0, 0, 0, 0) and len(c) >= 2 and (np.diff(c["pull"]) > 0).all()
+    np.testing.assert_allclose(c["load"][1:] / c["pull"][1:], k_lin, rtol=1e-4)
+    assert any(np.isclose(r["pull"], pre["pull"], rtol=1e-12) and np.isclose(r["load"], pre["load"], rtol=1e-12)
+               for r in c)
 
 
 def test_decompositions_give_the_same_state_and_breaks(root):
@@ -244,10 +252,22 @@ def test_sequentially_linear_breaks_are_isolated_static_breaks(rt_default):
     fix = "fix load all beam/load held left pulled right rate 0.1 preload 0.95"
     tail = THERMO + "run 0\nrun 0\nwrite_dump lattice custom forces.dump id fx fy tqz modify sort id\n" \
         "write_dump all local broken.dump f_brk[*]\n"
-    out, d = run(rt_default, "sla", head + fix + " breaks 8\n" + tail)
+    out, d = run(rt_default, "sla", head + fix + " breaks 8 curve curve.csv\n" + tail)
     m = re.search(r"(\d+) static breaks \((\d+) walls\)", out)
     assert m and int(m[1]) == 1 and int(m[2]) == 1, out[-3000:]
     pre = preload_line(out)
+    # the curve: the intact lattice from the unloaded state to the break, where the lattice
+    # without the wall carries less at the same pull; the damaged one on to the pre-load
+    c = np.genfromtxt(d / "curve.csv", delimiter=",", names=True)
+    intact, damaged = c[c["walls_broken"] == 0], c[c["walls_broken"] == 1]
+    assert tuple(c[0]) == (0, 0, 0, 0, 0) and len(intact) >= 2 and len(damaged) >= 1 and len(c) == len(intact) + len(damaged)
+    for part in (intact, damaged):
+        assert (np.diff(part["pull"]) >= 0).all() and (np.diff(part["load"]) > 0).all() and (np.diff(part["criticality"]) > 0).all()
+    s_break = float(re.search(r"break 1 at pull (\S+):", out)[1])
+    at = damaged[np.isclose(damaged["pull"], s_break, rtol=1e-12)]
+    below = intact[intact["pull"] <= s_break * (1 + 1e-12)]
+    assert len(at) == 1 and at["load"][0] < below["load"][-1] and below["criticality"][-1] >= 1.0
+    np.testing.assert_allclose([damaged["pull"][-1], damaged["load"][-1]], [pre["pull"], pre["load"]], rtol=1e-12)
     t = thermo(out)
     assert t[0][7] + t[0][8] == 1 and t[0][0] == 0            # one wall broken, at step 0
     ev = np.loadtxt(d / "broken.dump", skiprows=9, ndmin=2)

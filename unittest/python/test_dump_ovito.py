@@ -115,10 +115,16 @@ def test_decks_use_the_shared_crack_header():
     assert re.search(r"^dump_modify cracks .*\$\{crack_header\}", frames, re.M)
     final = (REPO / "examples" / "common" / "output_final.lmp").read_text()
     assert re.search(r'^  "write_dump all local \S*cracks\.\*\.dump f_brk\[\*\] modify .*\$\{crack_header\}', final, re.M)
-    # the beams dump is dump beam with its default (OVITO) header
-    assert re.search(r'^variable frame_beam_cols string "atom1 atom2 ', frames, re.M)
-    assert re.search(r"^dump beams lattice beam .*\$\{frame_beam_cols\}", frames, re.M)
+    # the beams dump is dump beam with its default (OVITO) header; without the package's
+    # dump styles (the plugin) dump local of the same values under the same header
+    cols = re.search(r'^variable frame_beam_cols string "([^"]*)"', frames, re.M)[1].split()
+    assert cols[:2] == ["atom1", "atom2"]
+    assert re.search(r'"dump beams lattice beam \$\{frame_every\} out/beams\.\*\.dump \$\{frame_beam_cols\}"', frames)
     assert not re.search(r"^dump_modify beams .*(colname|label)", frames, re.M)
+    local = re.search(r'^variable frame_beam_header string "([^"]*)"', frames, re.M)[1].split()
+    assert local[:2] == ["label", "BONDS"] and local[2::3] == ["colname"] * len(cols)
+    assert local[4::3] == ["ParticleIdentifiers.A", "ParticleIdentifiers.B", *cols[2:]]
+    assert '"dump_modify beams ${frame_beam_header}"' in frames
     for deck in (REPO / "examples" / "common" / "tension.lmp", REPO / "examples" / "nail" / "in.nail"):
         text = deck.read_text()
         assert "include ${common}/output_frames.lmp" in text and "include ${common}/output_final.lmp" in text, deck

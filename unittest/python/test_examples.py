@@ -96,6 +96,16 @@ def test_tension_outputs(cfg, tension_runs):
               f"out/{spec}_load_displacement.png", f"out/{spec}_cracks.png", "out/nodes.final.dump",
               "out/cracks.final.dump", f"out/{spec}.restart", "out/nodes.0.dump", "out/beams.0.dump"]:
         assert (d / f).is_file() and (d / f).stat().st_size > 0, f
+    # the load curve from the unloaded state: RT's static pre-load (fix beam/load curve)
+    # ends where the CSV of the pull begins
+    static = d / "out" / f"{spec}_static.csv"
+    assert static.is_file() == (cfg == "rt"), static
+    if static.is_file():
+        c = np.genfromtxt(static, delimiter=",", names=True)
+        ld = np.genfromtxt(d / "out" / f"{spec}_load_displacement.csv", delimiter=",", names=True)
+        assert tuple(c[0]) == (0, 0, 0, 0, 0) and len(c) >= 2
+        assert c["pull"][-1] == pytest.approx(ld["disp_um"][0], abs=1e-6)
+        assert c["load"][-1] == pytest.approx(ld["load_nN"][0], rel=1e-6)
 
 
 def _summarise(d, kind, spec):

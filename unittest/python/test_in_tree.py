@@ -23,7 +23,7 @@ import beamlib as bl
 from conftest import LMP, MPI_ENV, REPO, lmp_help
 from rt_runs import differences, finish_rt, start_rt
 
-STYLES = {"bond": ["timoshenko"], "fix": ["gear", "beam/break", "beam/load"], "dump": ["beam"]}
+STYLES = {"bond": ["timoshenko"], "fix": ["gear", "beam/break", "beam/load"], "dump": ["beam", "custom/fast"]}
 PLUGIN = Path(os.environ.get("WOODBEAM_PLUGIN", ""))
 
 
@@ -89,6 +89,36 @@ def test_plugin_runs_in_plain_lmp_like_the_built_in_styles(builds, tmp_path):
     _, built_in = _thermo_of_a_gear_run(LMP, tmp_path / "built_in")
     assert len(plugged) == 7 and np.abs(plugged[:, 1]).max() > 0
     np.testing.assert_allclose(plugged, built_in, rtol=1e-12, atol=0)
+
+
+def test_rt_deck_runs_through_the_plugin(builds, tmp_path):
+    """The RT deck, unchanged, in a LAMMPS without WOODBEAM that loads the plugin: the same
+    broken walls and peak as the project build, and the same frames (the deck writes the
+    nodes with dump custom and the beams with dump local under dump beam's header when the
+    package's dump styles are absent): the same files, headers and rows, the numbers to
+    the round-off of two LAMMPS builds."""
+    assert PLUGIN.is_file(), PLUGIN
+    runs = []
+    for name, lmp, head in (("plugin", builds[1], f"plugin load {PLUGIN}\n"), ("project", LMP, "")):
+        (tmp_path / name).mkdir()
+        runs.append(start_rt(lmp, tmp_path / name, small=True, head=head))
+    a, b = (finish_rt(r) for r in runs)
+    # (the plain LAMMPS has neither dump custom/fast nor dump beam: test_plugin_runs_in_plain_lmp)
+    assert len(a["broken"]) > 10
+    d = differences(a, b)
+    assert not d["only_a"] and not d["only_b"], d
+    assert d["peak_rel"] <= 1e-12, d
+    outs = [r[1] / "out" for r in runs]
+    names = sorted(p.name for p in outs[1].glob("*.dump"))
+    assert names == sorted(p.name for p in outs[0].glob("*.dump")) and any(n.startswith("beams.") for n in names)
+    for n in names:
+        la, lb = ((o / n).read_text().splitlines() for o in outs)
+        assert len(la) == len(lb), n
+        for x, y in zip(la, lb):
+            if x != y:
+                assert not x.startswith("ITEM") and len(x.split()) == len(y.split()), (n, x, y)
+                np.testing.assert_allclose([float(v) for v in x.split()], [float(v) for v in y.split()],
+                                           rtol=1e-4, atol=1e-12, err_msg=n)
 
 
 @pytest.mark.parametrize("way", ["in_tree", "plugin"])

@@ -173,7 +173,7 @@ variable load equal (step*0.01)^2
 variable broken equal 0.0
 """
 FRAMES_FIX = "fix fr all beam/frames 10 budget 12 load v_load 1.0 broken v_broken 1.0\n" \
-    "fix pr all print 10 \"$(step) $(f_fr) $(f_fr[1]) $(f_fr[2]) $(f_fr[3]:%.17g)\" append frames.txt screen no\n"
+    "fix pr all print 10 \"$(step) $(f_fr) $(f_fr[1]) $(f_fr[2]) $(f_fr[3]:%.17g) $(f_fr[4])\" append frames.txt screen no\n"
 
 
 def test_frames_survive_restart(tmp_path):
@@ -199,4 +199,5 @@ def test_frames_survive_restart(tmp_path):
     rows = np.loadtxt(split / "frames.txt")
     rows = rows[np.r_[True, np.diff(rows[:, 0]) > 0]]       # step 500 is printed by both runs
     assert whole[-1, 3] >= 2.0 and whole[:, 1].sum() >= 5    # the spacing doubled; frames written
+    assert (whole[:, 5] == 1).all()     # output 4: this LAMMPS has the package's dump styles
     np.testing.assert_array_equal(rows, whole)
