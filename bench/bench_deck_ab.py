@@ -6,12 +6,13 @@
 
 Runs, round-robin (A B A B ...), exactly what README and issue 18 time, in each tree's
 examples/rt_tension:
-  main job   ``lmp -in in.rt_tension`` (1 rank, OMPI_MCA_pml=ob1 as scripts/run_main.sh)
+  main job   ``lmp -in in.rt_tension`` (1 rank, OMPI_MCA_pml=ob1 as scripts/run_main.sh), and
+             the plots and summary the deck's last line names if it leaves them to a command
   paper size ``mpirun -np 2 lmp -in in.rt_tension -var size large -var seed S``
 with LIBDIR/lmp (and LIBDIR's liblammps.so.0) or, without LIBDIR, the tree's build/lmp.
 The specimens' data files must be in place (the runs do not time the specimen tool).
 Per run: process wall (monotonic clock around the command), LAMMPS' "Total wall time"
-(whole seconds), the sum of the 500-step chunks' Loop times, the steps, the summary line;
+(whole seconds), the sum of the runs' Loop times, the steps, the summary line;
 per A/B pair: whether the load-displacement CSV and the crack dump are byte-identical.
 Writes bench/results/NAME.json (default deck_ab).
 """
@@ -52,10 +53,18 @@ def run(s, large_seed=None):
     common.prepare_deck(cmd, rt, env=env)
     t0 = time.monotonic()
     p = subprocess.run(cmd, cwd=rt, env=env, capture_output=True, text=True)
-    wall = time.monotonic() - t0
     if p.returncode != 0:
         raise RuntimeError(f"{cmd} in {rt}: exit {p.returncode}\n{(p.stdout + p.stderr)[-3000:]}")
     out = p.stdout
+    # a deck that leaves its plots and summary to the command its last line names (what
+    # scripts/run_main.sh runs after it): timed with it
+    post = re.search(r"the peak, plots and summary: (/usr/bin/python3 \S+ tension \S+ out --plot)$", out, re.M)
+    if post:
+        q = subprocess.run(post[1].split(), cwd=rt, env=env, capture_output=True, text=True)
+        if q.returncode != 0:
+            raise RuntimeError(f"{post[1]} in {rt}: exit {q.returncode}\n{(q.stdout + q.stderr)[-3000:]}")
+        out += q.stdout
+    wall = time.monotonic() - t0
     tw = re.search(r"Total wall time: (\d+):(\d+):(\d+)", out)
     loops = [(float(t), int(n)) for t, n in re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps", out)]
     spec = "rt_large" if large_seed is not None else "rt_default"
