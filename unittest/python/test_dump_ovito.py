@@ -121,7 +121,9 @@ def test_decks_use_the_shared_crack_header():
     assert cols[:2] == ["atom1", "atom2"]
     assert re.search(r'"dump beams lattice beam \$\{frame_every\} out/beams\.\*\.dump \$\{frame_beam_cols\}"', frames)
     assert not re.search(r"^dump_modify beams .*(colname|label)", frames, re.M)
-    local = re.search(r'^variable frame_beam_header string "([^"]*)"', frames, re.M)[1].split()
+    assert "include ${common}/beam_columns.lmp" in frames
+    beam_header = (REPO / "examples" / "common" / "beam_columns.lmp").read_text()
+    local = re.search(r'^variable frame_beam_header string "([^"]*)"', beam_header, re.M)[1].split()
     assert local[:2] == ["label", "BONDS"] and local[2::3] == ["colname"] * len(cols)
     assert local[4::3] == ["ParticleIdentifiers.A", "ParticleIdentifiers.B", *cols[2:]]
     assert '"dump_modify beams ${frame_beam_header}"' in frames
