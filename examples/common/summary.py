@@ -34,8 +34,8 @@ def sig3(x):
     return f"{x:.{d}f}" if d >= 0 else str(int(round(x, d)))
 
 
-# rows of the start transient (the CSV has a row every 100 steps): the elastic start's
-# linear pre-load sheds its excess load within ~250 steps
+# rows of the start transient (the CSV has a row every 100 steps), never the peak of a run
+# with broken walls: a pre-load's walls broken statically are broken in the first row
 START_ROWS = 3
 
 
@@ -43,13 +43,10 @@ def peak(ld):
     """Peak of a tension load-displacement table (structured array of the CSV): the row of
     the largest load_nN from the first broken wall on (none broken: of all rows) gives the
     peak load, nominal stress and displacement; the last row the final counts of broken
-    walls by mechanism. Before the first break the load only rises with the pull, except
-    for a start transient: the elastic start's first row is the linear pre-load, whose
-    load the corotational beams shed within a few hundred steps (5 % at criticality 0.7,
-    7 % at 0.95 on the paper-size RT), above the fracture peak from es_target ~0.95 on.
-    The walls the sequentially linear pre-load broke statically are broken in that first
-    row already: the rows of the transient (START_ROWS, 300 steps) are never the peak of a
-    run with broken walls."""
+    walls by mechanism. Before the first break the load only rises with the pull. The
+    walls the sequentially linear pre-load broke statically are broken in the first row
+    already: the rows of the start (START_ROWS, 300 steps) are never the peak of a run
+    with broken walls."""
     broken = (ld["ruptures"] + ld["peels"]) > 0
     if len(ld) > START_ROWS:
         broken[:START_ROWS] = False
