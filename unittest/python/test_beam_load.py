@@ -206,6 +206,8 @@ BAD = [
     ("fix load all beam/load held left pulled right rate 0.1 preload 1.2", "preload must be a criticality in (0, 1)"),
     ("fix load all beam/load held left pulled right rate -1", "rate must be > 0"),
     ("fix load all beam/load held left pulled right rate 0.1 wobble 3", "unknown keyword wobble"),
+    ("fix load all beam/load held left pulled right rate 0.1 preload 0.5 curve no/such/dir/c.csv",
+     "cannot write the curve file no/such/dir/c.csv"),
     ("fix load all beam/load held left pulled right rate 0.1 preload 0.5 solver magic", "unknown solver magic"),
     ("fix load all beam/load held left pulled right rate 0.1 preload 0.5 petsc \"-ksp_tpye cg\"",
      "unknown or unused PETSc option(s): -load_ksp_tpye"),
